@@ -1,0 +1,265 @@
+#include "recto/db/master_import.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cctype>
+#include <set>
+
+#include "recto/core/durable_file.h"
+#include "recto/core/log.h"
+#include "recto/core/sha256.h"
+
+namespace recto::db {
+namespace fs = std::filesystem;
+namespace {
+
+using Kind = ImportItem::Kind;
+
+std::string lowerExtension(const fs::path& p) {
+  std::string ext = p.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext;
+}
+
+// A name in masters/<side>/ for `hash`: the source's own name, or name-2, name-3 … when taken
+// by another file. A file already there with this content and no row (left by a killed
+// import) is returned with adopt = true.
+struct Destination {
+  fs::path path;
+  bool adopt = false;
+};
+
+Result<Destination> chooseDestination(Catalogue& catalogue, const fs::path& bookRoot,
+                                      const fs::path& folder, const fs::path& sourceName,
+                                      const std::string& hash, const std::set<fs::path>& taken) {
+  const std::string stem = sourceName.stem().string();
+  const std::string ext = sourceName.extension().string();
+  for (int k = 1; k < 10000; ++k) {
+    const fs::path candidate = folder / (k == 1 ? sourceName.string() : stem + "-" + std::to_string(k) + ext);
+    std::error_code ec;
+    if (taken.count(candidate) != 0) continue;
+    if (!fs::exists(candidate, ec)) return Destination{candidate, false};
+    const std::string relative = fs::relative(candidate, bookRoot).string();
+    if (catalogue.imageByPath(relative)) continue;
+    auto existing = sha256File(candidate);
+    if (existing && *existing == hash) return Destination{candidate, true};
+  }
+  return Error{ErrorCode::Conflict, "no free name for " + sourceName.string() + " in " + folder.string()};
+}
+
+ImageRecord recordFor(const capture::ImageInfo& info, const std::string& hash, const std::string& relative,
+                      const fs::path& source, RowId sideId, const ImportOptions& options) {
+  ImageRecord r;
+  r.sideId = sideId;
+  r.path = relative;
+  r.originalName = source.filename().string();
+  r.sha256 = hash;
+  r.bytes = static_cast<std::int64_t>(info.bytes);
+  r.width = info.width;
+  r.height = info.height;
+  r.format = info.format;
+  r.make = info.exif.make;
+  r.model = info.exif.model;
+  r.lens = info.exif.lens;
+  r.focalLengthMm = info.exif.focalLengthMm;
+  r.exposureTimeS = info.exif.exposureTimeS;
+  r.fNumber = info.exif.fNumber;
+  if (info.exif.iso) r.iso = *info.exif.iso;
+  r.taken = info.exif.timestamp;
+  r.role = options.role;
+  return r;
+}
+
+}  // namespace
+
+bool looksLikeImageFile(const fs::path& path) {
+  static const std::set<std::string> extensions = {
+      ".jpg", ".jpeg", ".tif", ".tiff", ".png", ".cr2", ".cr3", ".nef", ".dng", ".arw",
+      ".orf", ".rw2", ".raf", ".pef", ".srw", ".exr", ".jp2"};
+  return extensions.count(lowerExtension(path)) != 0;
+}
+
+Result<std::vector<fs::path>> expandImportSources(const std::vector<fs::path>& sources) {
+  std::vector<fs::path> files;
+  for (const fs::path& source : sources) {
+    std::error_code ec;
+    if (fs::is_directory(source, ec)) {
+      std::vector<fs::path> inFolder;
+      for (const auto& entry : fs::directory_iterator(source, ec)) {
+        if (entry.is_regular_file() && looksLikeImageFile(entry.path()) &&
+            entry.path().filename().string().front() != '.') {
+          inFolder.push_back(entry.path());
+        }
+      }
+      if (ec) return Error{ErrorCode::Io, "cannot list " + source.string() + ": " + ec.message()};
+      std::sort(inFolder.begin(), inFolder.end());
+      files.insert(files.end(), inFolder.begin(), inFolder.end());
+    } else if (fs::exists(source, ec)) {
+      files.push_back(source);
+    } else {
+      return Error{ErrorCode::NotFound, source.string() + ": no such file or folder"};
+    }
+  }
+  return files;
+}
+
+Result<ImportReport> importMasters(Book& book, const std::string& sideLabel,
+                                   const std::vector<fs::path>& files, const ImportOptions& options,
+                                   const JobContext& context) {
+  if (auto s = options.Check(); !s) return s.error();
+  Catalogue& catalogue = book.catalogue();
+  auto side = catalogue.findSide(sideLabel);
+  if (!side) return side.error();
+  if (options.sessionId) {
+    const auto sessions = catalogue.captureSessions(side->id);
+    if (std::none_of(sessions.begin(), sessions.end(), [&](const CaptureSession& c) { return c.id == *options.sessionId; })) {
+      return Error{ErrorCode::NotFound, "no capture session " + std::to_string(*options.sessionId) + " on side " + side->label()};
+    }
+  }
+
+  const fs::path folder = book.mastersDir() / side->label();
+  std::error_code ec;
+  fs::create_directories(folder, ec);
+  if (ec) return Error{ErrorCode::Io, "cannot create " + folder.string() + ": " + ec.message()};
+
+  ImportReport report;
+  std::vector<fs::path> newlyCopied;  // removed again if the catalogue refuses the rows
+  std::set<fs::path> taken;
+  std::set<std::string> hashesInBatch;
+  std::vector<ImageRecord> accepted;
+  auto reject = [&](const fs::path& source, std::string message) {
+    log::warning("import", message);
+    report.items.push_back({Kind::Rejected, source, std::move(message), std::nullopt});
+    ++report.rejected;
+  };
+
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    const fs::path& source = files[i];
+    if (context.stopRequested()) {
+      report.cancelled = true;
+      break;
+    }
+    context.progress(double(i) / double(files.size()), "importing " + source.filename().string());
+    auto info = capture::probeImage(source, {options.check});
+    if (!info) {
+      reject(source, info.error().message);
+      continue;
+    }
+    auto hash = sha256File(source);
+    if (!hash) {
+      reject(source, hash.error().message);
+      continue;
+    }
+    if (auto existing = catalogue.imageByHash(*hash)) {
+      const auto owner = catalogue.side(existing->sideId);
+      report.items.push_back({Kind::Duplicate, source,
+                              source.string() + ": already in the book as " + existing->path +
+                                  (owner ? " (side " + owner->label() + ")" : ""),
+                              existing});
+      ++report.duplicates;
+      continue;
+    }
+    if (!hashesInBatch.insert(*hash).second) {
+      report.items.push_back({Kind::Duplicate, source, source.string() + ": same content as an earlier file of this import", std::nullopt});
+      ++report.duplicates;
+      continue;
+    }
+    auto destination = chooseDestination(catalogue, book.root(), folder, source.filename(), *hash, taken);
+    if (!destination) {
+      reject(source, destination.error().message);
+      continue;
+    }
+    if (destination->adopt) {
+      if (auto s = makeReadOnly(destination->path); !s) {
+        reject(source, s.error().message);
+        continue;
+      }
+    } else {
+      auto copied = copyFileDurably(source, destination->path, /*readOnly=*/true);
+      if (!copied) {
+        if (copied.error().code == ErrorCode::Io) {
+          // Disk full or permissions: every further file would fail alike.
+          for (const fs::path& p : newlyCopied) fs::remove(p, ec);
+          return Error{ErrorCode::Io, "import stopped, nothing recorded: " + copied.error().message};
+        }
+        reject(source, copied.error().message);
+        continue;
+      }
+      newlyCopied.push_back(destination->path);
+      if (copied->sha256 != *hash) {
+        fs::remove(destination->path, ec);
+        newlyCopied.pop_back();
+        reject(source, source.string() + ": the file changed while it was being imported");
+        continue;
+      }
+      report.bytes += copied->bytes;
+    }
+    taken.insert(destination->path);
+    accepted.push_back(recordFor(*info, *hash, fs::relative(destination->path, book.root()).string(),
+                                 source, side->id, options));
+    report.items.push_back({Kind::Imported, source, destination->path.string(), std::nullopt});
+  }
+  if (report.items.empty() && !report.cancelled) return report;
+
+  std::vector<std::string> hashes;
+  for (const ImageRecord& r : accepted) hashes.push_back(r.sha256);
+  nlohmann::json rejected = nlohmann::json::array();
+  for (const ImportItem& item : report.items) {
+    if (item.kind == Kind::Rejected) rejected.push_back(item.message);
+  }
+  try {
+    Transaction tx(book.database());
+    RowId sessionId = options.sessionId.value_or(0);
+    if (!options.sessionId && !accepted.empty()) {
+      CaptureSession session;
+      session.sideId = side->id;
+      session.operatorName = options.operatorName;
+      session.cameraBody = !options.cameraBody.empty() ? options.cameraBody
+                                                       : (accepted.front().make.empty() ? "" : accepted.front().make + " ") + accepted.front().model;
+      session.lens = !options.lens.empty() ? options.lens : accepted.front().lens;
+      session.lighting = options.lighting;
+      sessionId = catalogue.addCaptureSession(session);
+    }
+    report.sessionId = sessionId;
+    std::size_t next = 0;
+    for (ImportItem& item : report.items) {
+      if (item.kind != Kind::Imported) continue;
+      ImageRecord& r = accepted[next++];
+      if (sessionId != 0) r.sessionId = sessionId;
+      r.id = catalogue.addImage(r);
+      item.image = r;
+      ++report.imported;
+    }
+    Event event;
+    event.type = "import";
+    event.sideId = side->id;
+    event.folioId = side->folioId;
+    event.inputHashes = hashes;
+    event.outputHashes = hashes;
+    event.parametersJson = nlohmann::json{{"side", side->label()},
+                                          {"role", toString(options.role)},
+                                          {"check", options.check == capture::IntegrityCheck::FullDecode ? "full-decode" : "structure"},
+                                          {"files", files.size()},
+                                          {"imported", report.imported},
+                                          {"duplicates", report.duplicates},
+                                          {"rejected", rejected},
+                                          {"cancelled", report.cancelled}}
+                               .dump();
+    event.outcome = report.rejected == 0 && !report.cancelled ? Outcome::Success
+                    : report.imported > 0                     ? Outcome::Partial
+                                                              : Outcome::Failure;
+    event.message = "imported " + std::to_string(report.imported) + " of " + std::to_string(files.size()) +
+                    " files into " + side->label() + (report.cancelled ? " (cancelled)" : "");
+    report.eventId = catalogue.recordEvent(event);
+    if (report.imported > 0 && side->status == SideStatus::New) catalogue.setSideStatus(side->id, SideStatus::Captured);
+    tx.commit();
+  } catch (const DbError& e) {
+    for (const fs::path& p : newlyCopied) fs::remove(p, ec);
+    return Error{ErrorCode::Io, std::string("import not recorded, copies removed: ") + e.what()};
+  }
+  context.progress(1.0, "imported");
+  return report;
+}
+
+}  // namespace recto::db

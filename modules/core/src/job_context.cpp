@@ -1,0 +1,16 @@
+#include "recto/core/job_context.h"
+
+#include <algorithm>
+
+namespace recto {
+
+void JobContext::progress(double fraction, std::string_view stage) const {
+  if (progress_) progress_(std::clamp(fraction, 0.0, 1.0), stage);
+}
+
+JobContext& JobContext::none() {
+  static JobContext context;
+  return context;
+}
+
+}  // namespace recto
