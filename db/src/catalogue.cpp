@@ -116,14 +116,19 @@ void Catalogue::notify(Change change) {
 }
 
 int Catalogue::subscribe(std::function<void(const Change&)> fn) {
+  auto lock = db_.lock();
   const int id = nextSubscriber_++;
   subscribers_.emplace(id, std::move(fn));
   return id;
 }
 
-void Catalogue::unsubscribe(int id) { subscribers_.erase(id); }
+void Catalogue::unsubscribe(int id) {
+  auto lock = db_.lock();
+  subscribers_.erase(id);
+}
 
 BookInfo Catalogue::bookInfo() {
+  auto lock = db_.lock();
   Statement s = db_.prepare("SELECT title, institution, shelfmark, notes, created_utc FROM book WHERE id = 1");
   BookInfo info;
   if (s.step()) info = {s.text(0), s.text(1), s.text(2), s.text(3), s.text(4)};
@@ -131,6 +136,7 @@ BookInfo Catalogue::bookInfo() {
 }
 
 void Catalogue::setBookInfo(const BookInfo& info) {
+  auto lock = db_.lock();
   Transaction tx(db_);
   db_.prepare("UPDATE book SET title = ?, institution = ?, shelfmark = ?, notes = ? WHERE id = 1")
       .bind(1, info.title).bind(2, info.institution).bind(3, info.shelfmark).bind(4, info.notes).run();
@@ -140,6 +146,7 @@ void Catalogue::setBookInfo(const BookInfo& info) {
 
 Result<Folio> Catalogue::addFolio(const std::string& label, const std::string& group,
                                   std::optional<int> position) {
+  auto lock = db_.lock();
   if (!validLabel(label)) {
     return Error{ErrorCode::BadInput, "invalid folio label \"" + label +
                                           "\" (use letters, digits, '.', '-', '_', e.g. A1)"};
@@ -170,6 +177,7 @@ Result<Folio> Catalogue::addFolio(const std::string& label, const std::string& g
 }
 
 Status Catalogue::updateFolio(const Folio& folio) {
+  auto lock = db_.lock();
   if (!validLabel(folio.label)) return Error{ErrorCode::BadInput, "invalid folio label \"" + folio.label + "\""};
   if (auto s = checkDamage(folio.damage); !s) return s;
   if (auto other = findFolio(folio.label); other && other->id != folio.id) {
@@ -190,6 +198,7 @@ Status Catalogue::updateFolio(const Folio& folio) {
 }
 
 std::vector<Folio> Catalogue::folios() {
+  auto lock = db_.lock();
   Statement s = db_.prepare(std::string("SELECT ") + kFolioColumns + " FROM folio ORDER BY position, label");
   std::vector<Folio> out;
   while (s.step()) out.push_back(readFolio(s));
@@ -197,6 +206,7 @@ std::vector<Folio> Catalogue::folios() {
 }
 
 std::optional<Folio> Catalogue::folio(RowId id) {
+  auto lock = db_.lock();
   Statement s = db_.prepare(std::string("SELECT ") + kFolioColumns + " FROM folio WHERE id = ?");
   s.bind(1, id);
   if (!s.step()) return std::nullopt;
@@ -204,6 +214,7 @@ std::optional<Folio> Catalogue::folio(RowId id) {
 }
 
 std::optional<Folio> Catalogue::findFolio(const std::string& label) {
+  auto lock = db_.lock();
   Statement s = db_.prepare(std::string("SELECT ") + kFolioColumns + " FROM folio WHERE label = ?");
   s.bind(1, label);
   if (!s.step()) return std::nullopt;
@@ -211,6 +222,7 @@ std::optional<Folio> Catalogue::findFolio(const std::string& label) {
 }
 
 std::vector<Side> Catalogue::sides(std::optional<RowId> folioId) {
+  auto lock = db_.lock();
   Statement s = db_.prepare(std::string(kSideSelect) + (folioId ? "WHERE s.folio_id = ? " : "") +
                             "ORDER BY f.position, f.label, s.face");
   if (folioId) s.bind(1, *folioId);
@@ -220,6 +232,7 @@ std::vector<Side> Catalogue::sides(std::optional<RowId> folioId) {
 }
 
 std::optional<Side> Catalogue::side(RowId id) {
+  auto lock = db_.lock();
   Statement s = db_.prepare(std::string(kSideSelect) + "WHERE s.id = ?");
   s.bind(1, id);
   if (!s.step()) return std::nullopt;
@@ -227,6 +240,7 @@ std::optional<Side> Catalogue::side(RowId id) {
 }
 
 Result<Side> Catalogue::findSide(const std::string& label) {
+  auto lock = db_.lock();
   static const std::regex pattern(R"(^(.+?)[ _-]?(r|v|recto|verso)$)", std::regex::icase);
   std::smatch m;
   if (!std::regex_match(label, m, pattern)) {
@@ -241,6 +255,7 @@ Result<Side> Catalogue::findSide(const std::string& label) {
 }
 
 void Catalogue::setSideStatus(RowId sideId, SideStatus status) {
+  auto lock = db_.lock();
   Transaction tx(db_);
   db_.prepare("UPDATE side SET status = ? WHERE id = ?").bind(1, toString(status)).bind(2, sideId).run();
   notify({Table::Side, Kind::Updated, sideId});
@@ -248,6 +263,7 @@ void Catalogue::setSideStatus(RowId sideId, SideStatus status) {
 }
 
 void Catalogue::setSideBlank(RowId sideId, bool blank) {
+  auto lock = db_.lock();
   Transaction tx(db_);
   db_.prepare("UPDATE side SET blank = ? WHERE id = ?").bind(1, blank ? 1 : 0).bind(2, sideId).run();
   notify({Table::Side, Kind::Updated, sideId});
@@ -255,6 +271,7 @@ void Catalogue::setSideBlank(RowId sideId, bool blank) {
 }
 
 RowId Catalogue::addCaptureSession(CaptureSession session) {
+  auto lock = db_.lock();
   if (session.startedUtc.empty()) session.startedUtc = utcNow();
   Transaction tx(db_);
   db_.prepare("INSERT INTO capture_session(side_id, started_utc, operator, camera_body, lens, lighting, notes) "
@@ -268,6 +285,7 @@ RowId Catalogue::addCaptureSession(CaptureSession session) {
 }
 
 std::vector<CaptureSession> Catalogue::captureSessions(RowId sideId) {
+  auto lock = db_.lock();
   Statement s = db_.prepare("SELECT id, side_id, started_utc, operator, camera_body, lens, lighting, notes "
                             "FROM capture_session WHERE side_id = ? ORDER BY id");
   s.bind(1, sideId);
@@ -279,6 +297,7 @@ std::vector<CaptureSession> Catalogue::captureSessions(RowId sideId) {
 }
 
 RowId Catalogue::addImage(ImageRecord r) {
+  auto lock = db_.lock();
   if (r.importedUtc.empty()) r.importedUtc = utcNow();
   Transaction tx(db_);
   db_.prepare("INSERT INTO image(side_id, session_id, path, original_name, sha256, bytes, width, height, "
@@ -297,6 +316,7 @@ RowId Catalogue::addImage(ImageRecord r) {
 }
 
 std::vector<ImageRecord> Catalogue::images(std::optional<RowId> sideId) {
+  auto lock = db_.lock();
   Statement s = db_.prepare(std::string("SELECT ") + kImageColumns + " FROM image " +
                             (sideId ? "WHERE side_id = ? " : "") + "ORDER BY side_id, path");
   if (sideId) s.bind(1, *sideId);
@@ -306,6 +326,7 @@ std::vector<ImageRecord> Catalogue::images(std::optional<RowId> sideId) {
 }
 
 std::optional<ImageRecord> Catalogue::imageByHash(const std::string& sha256) {
+  auto lock = db_.lock();
   Statement s = db_.prepare(std::string("SELECT ") + kImageColumns + " FROM image WHERE sha256 = ?");
   s.bind(1, sha256);
   if (!s.step()) return std::nullopt;
@@ -313,6 +334,7 @@ std::optional<ImageRecord> Catalogue::imageByHash(const std::string& sha256) {
 }
 
 std::optional<ImageRecord> Catalogue::imageByPath(const std::string& path) {
+  auto lock = db_.lock();
   Statement s = db_.prepare(std::string("SELECT ") + kImageColumns + " FROM image WHERE path = ?");
   s.bind(1, path);
   if (!s.step()) return std::nullopt;
@@ -320,6 +342,7 @@ std::optional<ImageRecord> Catalogue::imageByPath(const std::string& path) {
 }
 
 RowId Catalogue::recordEvent(Event e) {
+  auto lock = db_.lock();
   if (e.utc.empty()) e.utc = utcNow();
   if (e.agent.empty()) e.agent = agentString();
   Transaction tx(db_);
@@ -335,6 +358,7 @@ RowId Catalogue::recordEvent(Event e) {
 }
 
 std::vector<Event> Catalogue::events(const EventFilter& filter) {
+  auto lock = db_.lock();
   std::string sql =
       "SELECT id, event_type, utc, agent, parameters_json, input_hashes, output_hashes, outcome, "
       "message, folio_id, side_id FROM event WHERE 1 = 1";
@@ -369,6 +393,7 @@ std::vector<Event> Catalogue::events(const EventFilter& filter) {
 }
 
 CatalogueSummary Catalogue::summary() {
+  auto lock = db_.lock();
   CatalogueSummary out;
   Statement s = db_.prepare(
       "SELECT (SELECT count(*) FROM folio), (SELECT count(*) FROM side), "

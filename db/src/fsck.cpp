@@ -32,6 +32,7 @@ Result<FsckReport> checkBook(Book& book, const JobContext& context) {
   Catalogue& catalogue = book.catalogue();
   try {
     context.progress(0.0, "integrity check");
+    auto lock = book.database().lock();
     Statement check = book.database().prepare("PRAGMA integrity_check");
     while (check.step()) {
       if (check.text(0) != "ok") report.problems.push_back({K::IntegrityCheck, "", "catalogue: " + check.text(0)});

@@ -95,10 +95,8 @@ Result<std::vector<fs::path>> expandImportSources(const std::vector<fs::path>& s
       if (ec) return Error{ErrorCode::Io, "cannot list " + source.string() + ": " + ec.message()};
       std::sort(inFolder.begin(), inFolder.end());
       files.insert(files.end(), inFolder.begin(), inFolder.end());
-    } else if (fs::exists(source, ec)) {
-      files.push_back(source);
     } else {
-      return Error{ErrorCode::NotFound, source.string() + ": no such file or folder"};
+      files.push_back(source);  // a missing file is rejected on its own, with its own line
     }
   }
   return files;
@@ -122,6 +120,10 @@ Result<ImportReport> importMasters(Book& book, const std::string& sideLabel,
   std::error_code ec;
   fs::create_directories(folder, ec);
   if (ec) return Error{ErrorCode::Io, "cannot create " + folder.string() + ": " + ec.message()};
+  // Temporaries of an import that was killed; we hold the book's lock, so none is in use.
+  for (const auto& entry : fs::directory_iterator(folder, ec)) {
+    if (entry.path().filename().string().rfind(kTemporaryPrefix, 0) == 0) fs::remove(entry.path(), ec);
+  }
 
   ImportReport report;
   std::vector<fs::path> newlyCopied;  // removed again if the catalogue refuses the rows

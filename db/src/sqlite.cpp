@@ -83,7 +83,7 @@ std::optional<std::int64_t> Statement::optionalInt64(int column) const {
 }
 
 Database::Database(const std::filesystem::path& file, bool create) : file_(file) {
-  const int flags = SQLITE_OPEN_READWRITE | (create ? SQLITE_OPEN_CREATE : 0) | SQLITE_OPEN_NOMUTEX;
+  const int flags = SQLITE_OPEN_READWRITE | (create ? SQLITE_OPEN_CREATE : 0) | SQLITE_OPEN_FULLMUTEX;
   const int rc = sqlite3_open_v2(file.c_str(), &db_, flags, nullptr);
   if (rc != SQLITE_OK) {
     const std::string message = db_ != nullptr ? sqlite3_errmsg(db_) : sqlite3_errstr(rc);
@@ -129,7 +129,7 @@ void Database::afterCommit(std::function<void()> fn) {
 }
 
 Transaction::Transaction(Database& db)
-    : db_(db), level_(db.depth_), pendingMark_(db.pendingAfterCommit_.size()) {
+    : db_(db), lock_(db.lock()), level_(db.depth_), pendingMark_(db.pendingAfterCommit_.size()) {
   db_.execute(level_ == 0 ? "BEGIN IMMEDIATE" : "SAVEPOINT sp" + std::to_string(level_));
   ++db_.depth_;
 }

@@ -1,6 +1,7 @@
 #pragma once
 /// The typed API over one book's catalogue.sqlite. Every write runs in a transaction (joining
-/// the caller's, if one is open) and notifies subscribers once it is committed.
+/// the caller's, if one is open) and notifies subscribers once it is committed. Methods may be
+/// called from any thread; each holds the connection's lock.
 #include <functional>
 #include <map>
 #include <optional>
@@ -55,7 +56,8 @@ class Catalogue {
 
   [[nodiscard]] CatalogueSummary summary();
 
-  /// Calls `fn` after each committed change; returns an id for unsubscribe.
+  /// Calls `fn` after each committed change, on the thread that made it (GUI code must
+  /// queue to its own thread); returns an id for unsubscribe.
   int subscribe(std::function<void(const Change&)> fn);
   void unsubscribe(int id);
 

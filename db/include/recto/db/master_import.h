@@ -52,7 +52,8 @@ struct ImportReport {
 };
 
 /// Files a source list names: regular files as given; folders expanded (not recursively) to
-/// their image files by extension, sorted by name. NotFound for a path that does not exist.
+/// their image files by extension, sorted by name. A path that does not exist stays in the
+/// list, so importMasters rejects it with its own message.
 Result<std::vector<std::filesystem::path>> expandImportSources(
     const std::vector<std::filesystem::path>& sources);
 

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <mutex>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -74,6 +75,8 @@ class Statement {
 };
 
 /// One connection, opened with foreign keys on, WAL journal and full fsync on commit.
+/// Thread use: every caller holds lock() around a group of statements (the Catalogue and
+/// Transaction do so), so a background import and the GUI can share one book.
 class Database {
  public:
   /// Opens (creating if `create`) the database file.
@@ -93,6 +96,9 @@ class Database {
   [[nodiscard]] sqlite3* handle() const { return db_; }
   [[nodiscard]] const std::filesystem::path& file() const { return file_; }
 
+  /// Serialises use of the connection across threads; recursive, so API calls nest.
+  [[nodiscard]] std::unique_lock<std::recursive_mutex> lock() { return std::unique_lock(mutex_); }
+
   /// Depth of open transactions (0 outside any).
   [[nodiscard]] int transactionDepth() const { return depth_; }
   /// Calls `fn` once the outermost transaction commits (at once outside a transaction);
@@ -102,6 +108,7 @@ class Database {
  private:
   friend class Transaction;
   std::filesystem::path file_;
+  std::recursive_mutex mutex_;
   sqlite3* db_ = nullptr;
   int depth_ = 0;
   std::vector<std::function<void()>> pendingAfterCommit_;
@@ -119,6 +126,7 @@ class Transaction {
 
  private:
   Database& db_;
+  std::unique_lock<std::recursive_mutex> lock_;  // held for the transaction's lifetime
   int level_;
   std::size_t pendingMark_;  // afterCommit callbacks registered before this transaction
   bool done_ = false;

@@ -1,0 +1,36 @@
+# The Qt Widgets workstation: main window, docks, views, item models, undo commands.
+find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Concurrent LinguistTools)
+
+add_library(recto_ui STATIC
+  book_session.cpp
+  error_reporter.cpp
+  import_controller.cpp
+  job_manager.cpp
+  main_window.cpp
+  recent_books.cpp
+  thumbnail_store.cpp
+  translations.cpp
+  commands/add_folio_command.cpp
+  commands/edit_folio_command.cpp
+  dialogs/new_book_dialog.cpp
+  dialogs/preferences_dialog.cpp
+  docks/catalogue_dock.cpp
+  docks/log_dock.cpp
+  docks/paradata_dock.cpp
+  docks/properties_dock.cpp
+  models/catalogue_model.cpp
+  models/paradata_model.cpp
+  models/status_icons.cpp
+  models/thumbnail_model.cpp
+  views/side_view.cpp)
+add_library(recto::ui ALIAS recto_ui)
+set_target_properties(recto_ui PROPERTIES AUTOMOC ON)
+target_include_directories(recto_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(recto_ui PUBLIC Qt6::Widgets Qt6::Concurrent recto::db recto::capture)
+recto_target_defaults(recto_ui)
+
+# German and French, compiled to .qm at build time and embedded under :/i18n/.
+qt_add_translations(recto_ui
+  TS_FILES ${CMAKE_SOURCE_DIR}/translations/recto_de.ts ${CMAKE_SOURCE_DIR}/translations/recto_fr.ts
+  RESOURCE_PREFIX /i18n
+  LUPDATE_OPTIONS -no-obsolete -locations none)
