@@ -60,8 +60,10 @@ bool allPixelsReadable(OIIO::ImageInput& in, std::string& why) {
   const OIIO::ImageSpec& spec = in.spec();
   std::vector<unsigned char> pixels(spec.image_bytes(true));
   const bool ok = in.read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, pixels.data());
-  if (!ok) why = firstLine(in.geterror());
-  return ok;
+  // Decoders report recoverable corruption (libjpeg's "corrupt data") as errors while still
+  // returning pixels; an archive master must decode cleanly.
+  why = firstLine(in.geterror());
+  return ok && why.empty();
 }
 
 template <typename T>

@@ -49,7 +49,7 @@ Status writeRgbImage(const fs::path& path, const RgbImage& image) {
   // Keep the real extension at the end so OpenImageIO picks the format from it.
   const fs::path tmp = path.parent_path() /
                        (".recto-tmp-" + std::to_string(rng()) + path.extension().string());
-  auto out = OIIO::ImageOutput::create(path.extension().string());
+  auto out = OIIO::ImageOutput::create(path.string());
   if (!out) return Error{ErrorCode::BadInput, path.string() + ": no writer for this extension"};
   OIIO::ImageSpec spec(image.width, image.height, 3, OIIO::TypeDesc::UINT8);
   if (!out->open(tmp.string(), spec) ||
