@@ -1,1 +1,15 @@
+# Desktop integration and packages (cpack -G DEB / TGZ from a release build).
+if(RECTO_BUILD_GUI)
+  install(FILES recto.desktop DESTINATION share/applications)
+  install(FILES org.recto.Recto.metainfo.xml DESTINATION share/metainfo)
+  install(FILES icons/recto.svg DESTINATION share/icons/hicolor/scalable/apps)
+endif()
 
+set(CPACK_PACKAGE_NAME "recto")
+set(CPACK_PACKAGE_VENDOR "Recto")
+set(CPACK_PACKAGE_CONTACT "Recto developers <recto@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
+set(CPACK_GENERATOR "TGZ;DEB")
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_SECTION "graphics")
+include(CPack)
