@@ -4,3 +4,12 @@ recto_add_module(cli
           src/import_command.cpp src/fsck_command.cpp src/events_command.cpp
   PUBLIC_DEPS recto::db
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
+# Command groups of modules that are built: src/<module>_command.cpp defines <module>Commands().
+foreach(module param synth)
+  if(TARGET recto_${module} AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${module}_command.cpp)
+    target_sources(recto_cli PRIVATE src/${module}_command.cpp)
+    target_link_libraries(recto_cli PRIVATE recto::${module})
+    string(TOUPPER ${module} upper)
+    target_compile_definitions(recto_cli PRIVATE RECTO_CLI_HAS_${upper})
+  endif()
+endforeach()

@@ -5,7 +5,13 @@ target_link_libraries(recto_testsupport PUBLIC recto::core GTest::gtest PRIVATE 
 recto_target_defaults(recto_testsupport)
 
 add_subdirectory(core)
+add_subdirectory(mesh)
 add_subdirectory(capture)
+foreach(module param synth)
+  if(TARGET recto_${module} AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+    add_subdirectory(${module})
+  endif()
+endforeach()
 add_subdirectory(db)
 add_subdirectory(cli)
 if(RECTO_BUILD_GUI)

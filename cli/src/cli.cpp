@@ -19,6 +19,12 @@ std::vector<Command> allCommands() {
     auto commands = group();
     all.insert(all.end(), commands.begin(), commands.end());
   }
+#ifdef RECTO_CLI_HAS_PARAM
+  for (auto& c : paramCommands()) all.push_back(std::move(c));
+#endif
+#ifdef RECTO_CLI_HAS_SYNTH
+  for (auto& c : synthCommands()) all.push_back(std::move(c));
+#endif
   return all;
 }
 

@@ -28,6 +28,8 @@ std::vector<Command> folioCommands();
 std::vector<Command> importCommands();
 std::vector<Command> fsckCommands();
 std::vector<Command> eventsCommands();
+std::vector<Command> paramCommands();  // flatten (modules/param)
+std::vector<Command> synthCommands();  // synth (modules/synth)
 
 /// Prints "recto-cli: message" on stderr and returns the exit status for the error's code.
 int fail(const Error& error);
