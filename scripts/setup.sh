@@ -7,7 +7,7 @@ packages=(
   build-essential cmake ninja-build pkg-config git ca-certificates
   qt6-base-dev qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools libqt6opengl6-dev
   qt6-charts-dev qt6-image-formats-plugins qt6-svg-dev
-  libsqlite3-dev sqlite3 nlohmann-json3-dev
+  libsqlite3-dev sqlite3 nlohmann-json3-dev libssl-dev
   libopencv-dev libopencv-contrib-dev
   colmap
   libcgal-dev libgmp-dev libmpfr-dev

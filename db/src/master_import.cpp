@@ -148,12 +148,20 @@ Result<ImportReport> importMasters(Book& book, const std::string& sideLabel,
       reject(source, info.error().message);
       continue;
     }
-    auto hash = sha256File(source);
-    if (!hash) {
-      reject(source, hash.error().message);
+    // One read of the source: copy into masters/ under a temporary name, hashing as we go;
+    // the copy only gets its name once it is known to be new.
+    auto staged = StagedCopy::create(source, folder, /*readOnly=*/true);
+    if (!staged) {
+      if (staged.error().code == ErrorCode::Io) {
+        // Disk full or permissions: every further file would fail alike.
+        for (const fs::path& p : newlyCopied) fs::remove(p, ec);
+        return Error{ErrorCode::Io, "import stopped, nothing recorded: " + staged.error().message};
+      }
+      reject(source, staged.error().message);
       continue;
     }
-    if (auto existing = catalogue.imageByHash(*hash)) {
+    const std::string hash = staged->copied().sha256;
+    if (auto existing = catalogue.imageByHash(hash)) {
       const auto owner = catalogue.side(existing->sideId);
       report.items.push_back({Kind::Duplicate, source,
                               source.string() + ": already in the book as " + existing->path +
@@ -162,12 +170,12 @@ Result<ImportReport> importMasters(Book& book, const std::string& sideLabel,
       ++report.duplicates;
       continue;
     }
-    if (!hashesInBatch.insert(*hash).second) {
+    if (!hashesInBatch.insert(hash).second) {
       report.items.push_back({Kind::Duplicate, source, source.string() + ": same content as an earlier file of this import", std::nullopt});
       ++report.duplicates;
       continue;
     }
-    auto destination = chooseDestination(catalogue, book.root(), folder, source.filename(), *hash, taken);
+    auto destination = chooseDestination(catalogue, book.root(), folder, source.filename(), hash, taken);
     if (!destination) {
       reject(source, destination.error().message);
       continue;
@@ -178,27 +186,19 @@ Result<ImportReport> importMasters(Book& book, const std::string& sideLabel,
         continue;
       }
     } else {
-      auto copied = copyFileDurably(source, destination->path, /*readOnly=*/true);
-      if (!copied) {
-        if (copied.error().code == ErrorCode::Io) {
-          // Disk full or permissions: every further file would fail alike.
+      if (auto s = staged->publish(destination->path); !s) {
+        if (s.error().code == ErrorCode::Io) {
           for (const fs::path& p : newlyCopied) fs::remove(p, ec);
-          return Error{ErrorCode::Io, "import stopped, nothing recorded: " + copied.error().message};
+          return Error{ErrorCode::Io, "import stopped, nothing recorded: " + s.error().message};
         }
-        reject(source, copied.error().message);
+        reject(source, s.error().message);
         continue;
       }
       newlyCopied.push_back(destination->path);
-      if (copied->sha256 != *hash) {
-        fs::remove(destination->path, ec);
-        newlyCopied.pop_back();
-        reject(source, source.string() + ": the file changed while it was being imported");
-        continue;
-      }
-      report.bytes += copied->bytes;
+      report.bytes += staged->copied().bytes;
     }
     taken.insert(destination->path);
-    accepted.push_back(recordFor(*info, *hash, fs::relative(destination->path, book.root()).string(),
+    accepted.push_back(recordFor(*info, hash, fs::relative(destination->path, book.root()).string(),
                                  source, side->id, options));
     report.items.push_back({Kind::Imported, source, destination->path.string(), std::nullopt});
   }

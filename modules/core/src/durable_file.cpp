@@ -83,8 +83,7 @@ Status syncDirectory(const fs::path& directory) {
   return {};
 }
 
-Result<CopiedFile> copyFileDurably(const fs::path& source, const fs::path& destination,
-                                   bool readOnly) {
+Result<StagedCopy> StagedCopy::create(const fs::path& source, const fs::path& folder, bool readOnly) {
   const int in = ::open(source.c_str(), O_RDONLY | O_CLOEXEC);
   if (in < 0) return Error{ErrorCode::NotFound, systemError("cannot open", source)};
   struct InputCloser {
@@ -92,7 +91,7 @@ Result<CopiedFile> copyFileDurably(const fs::path& source, const fs::path& desti
     ~InputCloser() { ::close(fd); }
   } closer{in};
 
-  const fs::path tmpPath = temporarySibling(destination);
+  const fs::path tmpPath = temporarySibling(folder / source.filename());
   auto fd = createTemporary(tmpPath);
   if (!fd) return fd.error();
   TemporaryFile tmp(tmpPath, *fd);
@@ -118,16 +117,39 @@ Result<CopiedFile> copyFileDurably(const fs::path& source, const fs::path& desti
     return Error{ErrorCode::Io, systemError("cannot make read-only", tmpPath)};
   }
   if (auto s = tmp.closeSynced(); !s) return s.error();
-  // link() fails if the destination exists, so a master is never silently replaced.
-  if (::link(tmpPath.c_str(), destination.c_str()) != 0) {
-    return Error{errno == EEXIST ? ErrorCode::Conflict : ErrorCode::Io,
-                 systemError("cannot create", destination)};
+  tmp.release();
+  return StagedCopy(tmpPath, std::move(copied));
+}
+
+StagedCopy::StagedCopy(StagedCopy&& other) noexcept
+    : temporary_(std::move(other.temporary_)), copied_(std::move(other.copied_)) {
+  other.temporary_.clear();
+}
+
+StagedCopy::~StagedCopy() {
+  if (!temporary_.empty()) ::unlink(temporary_.c_str());
+}
+
+Status StagedCopy::publish(const fs::path& destination) {
+  RECTO_CHECK(!temporary_.empty(), "StagedCopy published twice");
+  // link() fails if the destination exists, so a file is never silently replaced.
+  if (::link(temporary_.c_str(), destination.c_str()) != 0) {
+    return Error{errno == EEXIST ? ErrorCode::Conflict : ErrorCode::Io, systemError("cannot create", destination)};
   }
   if (auto s = syncDirectory(destination.parent_path()); !s) {
     ::unlink(destination.c_str());
-    return s.error();
+    return s;
   }
-  return copied;  // TemporaryFile's destructor unlinks the temporary name.
+  ::unlink(temporary_.c_str());
+  temporary_.clear();
+  return {};
+}
+
+Result<CopiedFile> copyFileDurably(const fs::path& source, const fs::path& destination, bool readOnly) {
+  auto staged = StagedCopy::create(source, destination.parent_path(), readOnly);
+  if (!staged) return staged.error();
+  if (auto s = staged->publish(destination); !s) return s.error();
+  return staged->copied();
 }
 
 Status writeFileDurably(const fs::path& destination, std::string_view bytes) {

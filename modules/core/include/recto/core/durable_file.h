@@ -16,6 +16,30 @@ struct CopiedFile {
   std::string sha256;
 };
 
+/// A copy of a file, complete and fsynced under a temporary name in its destination folder and
+/// hashed while it was copied (one read of the source). publish() gives it its final name;
+/// destruction without publish() removes it.
+class StagedCopy {
+ public:
+  /// Copies `source` into `folder` under a temporary name; read-only first if `readOnly`.
+  static Result<StagedCopy> create(const std::filesystem::path& source, const std::filesystem::path& folder,
+                                   bool readOnly);
+  StagedCopy(StagedCopy&& other) noexcept;
+  StagedCopy& operator=(StagedCopy&&) = delete;
+  StagedCopy(const StagedCopy&) = delete;
+  ~StagedCopy();
+  [[nodiscard]] const CopiedFile& copied() const { return copied_; }
+  /// Links the copy to `destination` in the same folder and fsyncs the folder; Conflict if
+  /// `destination` exists (a file is never replaced).
+  Status publish(const std::filesystem::path& destination);
+
+ private:
+  StagedCopy(std::filesystem::path temporary, CopiedFile copied)
+      : temporary_(std::move(temporary)), copied_(std::move(copied)) {}
+  std::filesystem::path temporary_;
+  CopiedFile copied_;
+};
+
 /// Copies `source` to `destination` (which must not exist) through a temporary file in the
 /// destination's folder, hashing as it goes; fsyncs file and folder. On any failure the
 /// temporary is removed and nothing appears at `destination`. With `readOnly` the file is

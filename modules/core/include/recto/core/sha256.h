@@ -1,5 +1,6 @@
 #pragma once
 /// SHA-256 (FIPS 180-4), used to fix the identity of every master photograph and derived file.
+/// Computed by OpenSSL's libcrypto, which uses the CPU's SHA extensions where present.
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -15,6 +16,9 @@ namespace recto {
 class Sha256 {
  public:
   Sha256();
+  ~Sha256();
+  Sha256(const Sha256&) = delete;
+  Sha256& operator=(const Sha256&) = delete;
   void update(const void* data, std::size_t size);
   void update(std::string_view text) { update(text.data(), text.size()); }
   /// Finishes the hash; the object must not be updated afterwards.
@@ -23,11 +27,7 @@ class Sha256 {
   std::string hexDigest();
 
  private:
-  void compress(const std::uint8_t* block);
-  std::array<std::uint32_t, 8> state_;
-  std::array<std::uint8_t, 64> buffer_{};
-  std::size_t bufferSize_ = 0;
-  std::uint64_t totalBytes_ = 0;
+  void* context_;  // EVP_MD_CTX
   bool finished_ = false;
 };
 
