@@ -1,5 +1,6 @@
 # The Qt Widgets workstation: main window, docks, views, item models, undo commands.
-find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Concurrent LinguistTools)
+# GLOBAL: app/ links recto::ui and needs the Qt targets too.
+find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Concurrent LinguistTools GLOBAL)
 
 add_library(recto_ui STATIC
   book_session.cpp

@@ -1,6 +1,7 @@
 #pragma once
 /// An open book as the workstation holds it: the db::Book, its undo stack, the job manager
 /// that runs work on it, and the catalogue's change notifications re-emitted on the GUI thread.
+#include <QMetaType>
 #include <QObject>
 #include <QString>
 
@@ -55,3 +56,5 @@ class BookSession : public QObject {
 };
 
 }  // namespace recto::ui
+
+Q_DECLARE_METATYPE(recto::db::Change)

@@ -197,6 +197,26 @@ Status Catalogue::updateFolio(const Folio& folio) {
   return {};
 }
 
+Status Catalogue::removeFolio(RowId id) {
+  auto lock = db_.lock();
+  auto existing = folio(id);
+  if (!existing) return Error{ErrorCode::NotFound, "no folio with id " + std::to_string(id)};
+  Statement images = db_.prepare("SELECT count(*) FROM image i JOIN side s ON s.id = i.side_id WHERE s.folio_id = ?");
+  images.bind(1, id);
+  images.step();
+  if (images.int64(0) > 0) {
+    return Error{ErrorCode::Conflict, "folio " + existing->label + " has " + std::to_string(images.int64(0)) +
+                                          " master images; it cannot be removed"};
+  }
+  Transaction tx(db_);
+  for (const Side& side : sides(id)) notify({Table::Side, Kind::Deleted, side.id});
+  db_.prepare("DELETE FROM capture_session WHERE side_id IN (SELECT id FROM side WHERE folio_id = ?)").bind(1, id).run();
+  db_.prepare("DELETE FROM folio WHERE id = ?").bind(1, id).run();  // sides cascade
+  notify({Table::Folio, Kind::Deleted, id});
+  tx.commit();
+  return {};
+}
+
 std::vector<Folio> Catalogue::folios() {
   auto lock = db_.lock();
   Statement s = db_.prepare(std::string("SELECT ") + kFolioColumns + " FROM folio ORDER BY position, label");

@@ -186,7 +186,8 @@ Result<ImportReport> importMasters(Book& book, const std::string& sideLabel,
         continue;
       }
     } else {
-      if (auto s = staged->publish(destination->path); !s) {
+      // The folder is synced once, below, before any row names these files.
+      if (auto s = staged->publish(destination->path, /*syncFolder=*/false); !s) {
         if (s.error().code == ErrorCode::Io) {
           for (const fs::path& p : newlyCopied) fs::remove(p, ec);
           return Error{ErrorCode::Io, "import stopped, nothing recorded: " + s.error().message};
@@ -209,6 +210,12 @@ Result<ImportReport> importMasters(Book& book, const std::string& sideLabel,
   nlohmann::json rejected = nlohmann::json::array();
   for (const ImportItem& item : report.items) {
     if (item.kind == Kind::Rejected) rejected.push_back(item.message);
+  }
+  if (!newlyCopied.empty()) {
+    if (auto s = syncDirectory(folder); !s) {
+      for (const fs::path& p : newlyCopied) fs::remove(p, ec);
+      return Error{ErrorCode::Io, "import not recorded, copies removed: " + s.error().message};
+    }
   }
   try {
     Transaction tx(book.database());

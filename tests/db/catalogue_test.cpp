@@ -162,6 +162,39 @@ TEST_F(CatalogueTest, ForeignKeysAreEnforced) {
   EXPECT_TRUE(catalogue().images().empty());
 }
 
+TEST_F(CatalogueTest, RemoveFolioUndoesAddButNeverDropsMasters) {
+  auto folio = catalogue().addFolio("R1");
+  ASSERT_TRUE(folio.isOk());
+  Event e;
+  e.type = "folio-add";
+  e.folioId = folio->id;
+  catalogue().recordEvent(e);
+  ASSERT_TRUE(catalogue().removeFolio(folio->id).isOk());
+  EXPECT_FALSE(catalogue().findFolio("R1").has_value());
+  EXPECT_TRUE(catalogue().sides().empty());
+  EventFilter f;
+  f.type = "folio-add";
+  ASSERT_EQ(catalogue().events(f).size(), 1u);  // the record stays
+  EXPECT_FALSE(catalogue().events(f)[0].folioId.has_value());
+  EXPECT_EQ(catalogue().removeFolio(folio->id).error().code, ErrorCode::NotFound);
+
+  auto kept = catalogue().addFolio("R2");
+  ImageRecord r;
+  r.sideId = catalogue().findSide("R2r")->id;
+  r.path = "masters/R2r/x.jpg";
+  r.originalName = "x.jpg";
+  r.sha256 = std::string(64, 'c');
+  r.bytes = 1;
+  r.width = r.height = 1;
+  r.format = "jpeg";
+  catalogue().addImage(r);
+  auto refused = catalogue().removeFolio(kept->id);
+  ASSERT_FALSE(refused.isOk());
+  EXPECT_EQ(refused.error().code, ErrorCode::Conflict);
+  EXPECT_TRUE(catalogue().findFolio("R2").has_value());
+  EXPECT_EQ(catalogue().images().size(), 1u);
+}
+
 TEST_F(CatalogueTest, SummaryCounts) {
   ASSERT_TRUE(catalogue().addFolio("F1").isOk());
   ASSERT_TRUE(catalogue().addFolio("F2").isOk());

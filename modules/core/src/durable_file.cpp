@@ -130,15 +130,17 @@ StagedCopy::~StagedCopy() {
   if (!temporary_.empty()) ::unlink(temporary_.c_str());
 }
 
-Status StagedCopy::publish(const fs::path& destination) {
+Status StagedCopy::publish(const fs::path& destination, bool syncFolder) {
   RECTO_CHECK(!temporary_.empty(), "StagedCopy published twice");
   // link() fails if the destination exists, so a file is never silently replaced.
   if (::link(temporary_.c_str(), destination.c_str()) != 0) {
     return Error{errno == EEXIST ? ErrorCode::Conflict : ErrorCode::Io, systemError("cannot create", destination)};
   }
-  if (auto s = syncDirectory(destination.parent_path()); !s) {
-    ::unlink(destination.c_str());
-    return s;
+  if (syncFolder) {
+    if (auto s = syncDirectory(destination.parent_path()); !s) {
+      ::unlink(destination.c_str());
+      return s;
+    }
   }
   ::unlink(temporary_.c_str());
   temporary_.clear();

@@ -28,6 +28,9 @@ class Catalogue {
                          std::optional<int> position = std::nullopt);
   /// Writes a folio's label, group, position and damage. NotFound / Conflict / BadInput.
   Status updateFolio(const Folio& folio);
+  /// Removes a folio and its sides (undo of addFolio). Conflict while any side has images:
+  /// masters are never deleted by an edit. Events keep their record with the folio unset.
+  Status removeFolio(RowId id);
   [[nodiscard]] std::vector<Folio> folios();  ///< ordered by position, then label
   [[nodiscard]] std::optional<Folio> folio(RowId id);
   [[nodiscard]] std::optional<Folio> findFolio(const std::string& label);
@@ -57,7 +60,8 @@ class Catalogue {
   [[nodiscard]] CatalogueSummary summary();
 
   /// Calls `fn` after each committed change, on the thread that made it (GUI code must
-  /// queue to its own thread); returns an id for unsubscribe.
+  /// queue to its own thread); returns an id for unsubscribe. Callbacks run with the
+  /// connection's lock held, so once unsubscribe returns no callback of that id is running.
   int subscribe(std::function<void(const Change&)> fn);
   void unsubscribe(int id);
 

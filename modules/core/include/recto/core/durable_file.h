@@ -29,9 +29,10 @@ class StagedCopy {
   StagedCopy(const StagedCopy&) = delete;
   ~StagedCopy();
   [[nodiscard]] const CopiedFile& copied() const { return copied_; }
-  /// Links the copy to `destination` in the same folder and fsyncs the folder; Conflict if
-  /// `destination` exists (a file is never replaced).
-  Status publish(const std::filesystem::path& destination);
+  /// Links the copy to `destination` in the same folder; Conflict if `destination` exists (a
+  /// file is never replaced). Fsyncs the folder unless `syncFolder` is false — then the
+  /// caller calls syncDirectory once for a batch, before it records the files anywhere.
+  Status publish(const std::filesystem::path& destination, bool syncFolder = true);
 
  private:
   StagedCopy(std::filesystem::path temporary, CopiedFile copied)

@@ -1,0 +1,22 @@
+# The workstation driven end to end: new book, folio, undo/redo, import, thumbnails, screenshot.
+# Runs twice: on the offscreen platform, and on xcb inside Xvfb.
+find_package(Qt6 6.4 REQUIRED COMPONENTS Test GLOBAL)
+
+add_executable(recto_ui_test main_window_test.cpp)
+set_target_properties(recto_ui_test PROPERTIES AUTOMOC ON)
+target_link_libraries(recto_ui_test PRIVATE recto::ui Qt6::Test recto_testsupport)
+target_compile_definitions(recto_ui_test PRIVATE
+  RECTO_SCREENSHOT_DIR="${CMAKE_BINARY_DIR}/screenshots")
+recto_target_defaults(recto_ui_test)
+
+add_test(NAME recto_ui_offscreen COMMAND recto_ui_test)
+set_tests_properties(recto_ui_offscreen PROPERTIES TIMEOUT 180 LABELS "ui"
+  ENVIRONMENT "QT_QPA_PLATFORM=offscreen;RECTO_SCREENSHOT=${CMAKE_BINARY_DIR}/screenshots/main-window.png")
+
+find_program(XVFB_RUN xvfb-run)
+if(XVFB_RUN)
+  add_test(NAME recto_ui_xvfb
+    COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:recto_ui_test>)
+  set_tests_properties(recto_ui_xvfb PROPERTIES TIMEOUT 240 LABELS "ui"
+    ENVIRONMENT "QT_QPA_PLATFORM=xcb;RECTO_SCREENSHOT=${CMAKE_BINARY_DIR}/screenshots/main-window-xcb.png")
+endif()
