@@ -148,6 +148,25 @@ TEST_F(CliTest, FsckExitsNonZeroWhenAMasterChanged) {
   EXPECT_TRUE(mismatch) << dirty.out;
 }
 
+TEST_F(CliTest, AFullDiskStopsTheImportAndRecordsNothing) {
+  // A file-size limit makes writes fail as on a full disk (EFBIG instead of ENOSPC) without
+  // needing a small filesystem; SIGXFSZ is ignored so the write reports the error.
+  fs::create_directories(dir / "big");
+  test::writePhoto(dir / "big" / "a.tif", 600, 400, 1);  // ~720 KB uncompressed
+  test::writePhoto(dir / "big" / "b.tif", 600, 400, 2);
+  const std::string command = "trap '' XFSZ; ulimit -f 600; exec \"" + test::rectoCli().string() +
+                              "\" import --book \"" + book + "\" --side A1r \"" + (dir / "big").string() + "\"";
+  auto r = test::runProcess("/bin/sh", {"-c", command});
+  EXPECT_EQ(r.exitCode, 1) << r.err;
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("nothing recorded"), std::string::npos) << r.err;
+  // Nothing half-written is left behind, and the catalogue is intact and unchanged.
+  EXPECT_TRUE(fs::is_empty(fs::path(book) / "masters" / "A1r"));
+  auto fsck = cli({"fsck", book, "--json"});
+  EXPECT_EQ(fsck.exitCode, 0) << fsck.out;
+  EXPECT_EQ(json::parse(cli({"book", "info", book, "--json"}).out)["images"], 0);
+}
+
 TEST_F(CliTest, SideSetValidatesStatus) {
   EXPECT_EQ(cli({"side", "set", "--book", book, "A1v", "--blank", "yes"}).exitCode, 0);
   EXPECT_EQ(cli({"side", "set", "--book", book, "A1v", "--status", "flattened"}).exitCode, 2);
