@@ -3,7 +3,6 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <cctype>
 #include <set>
 
 #include "recto/core/durable_file.h"
@@ -15,12 +14,6 @@ namespace fs = std::filesystem;
 namespace {
 
 using Kind = ImportItem::Kind;
-
-std::string lowerExtension(const fs::path& p) {
-  std::string ext = p.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  return ext;
-}
 
 // A name in masters/<side>/ for `hash`: the source's own name, or name-2, name-3 … when taken
 // by another file. A file already there with this content and no row (left by a killed
@@ -73,13 +66,6 @@ ImageRecord recordFor(const capture::ImageInfo& info, const std::string& hash, c
 
 }  // namespace
 
-bool looksLikeImageFile(const fs::path& path) {
-  static const std::set<std::string> extensions = {
-      ".jpg", ".jpeg", ".tif", ".tiff", ".png", ".cr2", ".cr3", ".nef", ".dng", ".arw",
-      ".orf", ".rw2", ".raf", ".pef", ".srw", ".exr", ".jp2"};
-  return extensions.count(lowerExtension(path)) != 0;
-}
-
 Result<std::vector<fs::path>> expandImportSources(const std::vector<fs::path>& sources) {
   std::vector<fs::path> files;
   for (const fs::path& source : sources) {
@@ -87,7 +73,7 @@ Result<std::vector<fs::path>> expandImportSources(const std::vector<fs::path>& s
     if (fs::is_directory(source, ec)) {
       std::vector<fs::path> inFolder;
       for (const auto& entry : fs::directory_iterator(source, ec)) {
-        if (entry.is_regular_file() && looksLikeImageFile(entry.path()) &&
+        if (entry.is_regular_file() && capture::looksLikeImageFile(entry.path()) &&
             entry.path().filename().string().front() != '.') {
           inFolder.push_back(entry.path());
         }

@@ -62,6 +62,15 @@ void writePhoto(const fs::path& path, int width, int height, std::uint32_t seed,
   }
 }
 
+void writeUniformImage(const fs::path& path, int width, int height, unsigned char value) {
+  std::vector<unsigned char> pixels(std::size_t(width) * height * 3, value);
+  OIIO::ImageSpec spec(width, height, 3, OIIO::TypeDesc::UINT8);
+  auto out = OIIO::ImageOutput::create(path.string());
+  if (!out || !out->open(path.string(), spec) || !out->write_image(OIIO::TypeDesc::UINT8, pixels.data()) || !out->close()) {
+    throw std::runtime_error("cannot write test image " + path.string());
+  }
+}
+
 std::string readFile(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
   std::ostringstream s;

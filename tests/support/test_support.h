@@ -40,6 +40,9 @@ struct PhotoExif {
 void writePhoto(const std::filesystem::path& path, int width, int height, std::uint32_t seed,
                 const PhotoExif& exif = {}, int jpegQuality = 92);
 
+/// Writes a grey image of one value everywhere (a lens cap photograph).
+void writeUniformImage(const std::filesystem::path& path, int width, int height, unsigned char value);
+
 /// Reads a whole file into a string.
 std::string readFile(const std::filesystem::path& path);
 /// Writes bytes to a file (for corrupt inputs).

@@ -288,7 +288,7 @@ QStringList CatalogueModel::droppedImageFiles(const QMimeData* data) {
   for (const QUrl& url : data->urls()) {
     if (!url.isLocalFile()) continue;
     const QString file = url.toLocalFile();
-    if (QFileInfo(file).isDir() || db::looksLikeImageFile(toPath(file))) files << file;
+    if (QFileInfo(file).isDir() || capture::looksLikeImageFile(toPath(file))) files << file;
   }
   return files;
 }

@@ -241,7 +241,7 @@ bool SideView::eventFilter(QObject* watched, QEvent* event) {
 void SideView::dragEnterEvent(QDragEnterEvent* event) {
   if (!event->mimeData()->hasUrls()) return;
   for (const QUrl& url : event->mimeData()->urls()) {
-    if (url.isLocalFile() && db::looksLikeImageFile(toPath(url.toLocalFile()))) {
+    if (url.isLocalFile() && capture::looksLikeImageFile(toPath(url.toLocalFile()))) {
       event->acceptProposedAction();
       return;
     }
@@ -252,7 +252,7 @@ void SideView::dropEvent(QDropEvent* event) {
   QStringList files;
   for (const QUrl& url : event->mimeData()->urls()) {
     const QString file = url.toLocalFile();
-    if (url.isLocalFile() && (QFileInfo(file).isDir() || db::looksLikeImageFile(toPath(file)))) files << file;
+    if (url.isLocalFile() && (QFileInfo(file).isDir() || capture::looksLikeImageFile(toPath(file)))) files << file;
   }
   if (files.isEmpty()) return;
   event->acceptProposedAction();

@@ -2,7 +2,10 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include <algorithm>
+#include <cctype>
 #include <fstream>
+#include <set>
 #include <vector>
 
 namespace recto::capture {
@@ -91,6 +94,15 @@ ExifData readExif(const OIIO::ImageSpec& spec) {
 }
 
 }  // namespace
+
+bool looksLikeImageFile(const fs::path& path) {
+  static const std::set<std::string> extensions = {
+      ".jpg", ".jpeg", ".tif", ".tiff", ".png", ".cr2", ".cr3", ".nef", ".dng", ".arw",
+      ".orf", ".rw2", ".raf", ".pef", ".srw", ".exr", ".jp2"};
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return extensions.count(ext) != 0;
+}
 
 Result<ImageInfo> probeImage(const fs::path& path, const ProbeOptions& options) {
   std::error_code ec;

@@ -57,9 +57,6 @@ struct ImportReport {
 Result<std::vector<std::filesystem::path>> expandImportSources(
     const std::vector<std::filesystem::path>& sources);
 
-/// True for extensions Recto accepts as photographs (jpg, tif, png, cr2, nef, dng, ...).
-bool looksLikeImageFile(const std::filesystem::path& path);
-
 /// Imports `files` into side `sideLabel` of `book`. A bad file is rejected with a message and
 /// changes nothing; exact duplicates (by SHA-256, anywhere in the book) are skipped. A file
 /// already in masters/ with the same content (left by a killed import) is adopted. Stopping

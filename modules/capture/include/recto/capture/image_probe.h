@@ -51,6 +51,9 @@ struct ProbeOptions {
   [[nodiscard]] Status Check() const { return {}; }
 };
 
+/// True for extensions Recto accepts as photographs (jpg, tif, png, cr2, nef, dng, ...).
+bool looksLikeImageFile(const std::filesystem::path& path);
+
 /// Opens `path` and returns its size, format and EXIF. Errors (code BadInput or NotFound)
 /// with a message naming the file: missing, zero bytes, not an image, unreadable, truncated.
 Result<ImageInfo> probeImage(const std::filesystem::path& path, const ProbeOptions& options = {});

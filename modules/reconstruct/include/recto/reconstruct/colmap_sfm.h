@@ -1,0 +1,58 @@
+#pragma once
+/// Structure from motion with COLMAP's command-line tool, on CPU: feature extraction with the
+/// camera model and the focal length prior from EXIF, matching, incremental mapping — all in
+/// a run folder, with COLMAP's output parsed into progress and kept as a log.
+#include <filesystem>
+#include <string>
+
+#include "recto/core/job_context.h"
+#include "recto/core/result.h"
+#include "recto/reconstruct/camera.h"
+#include "recto/reconstruct/colmap_model.h"
+
+namespace recto::reconstruct {
+
+/// How images are paired for matching.
+enum class MatcherKind {
+  Automatic,   ///< exhaustive up to exhaustiveLimit images, sequential above
+  Exhaustive,  ///< every pair; best for small sets in any order
+  Sequential,  ///< neighbours in file-name order; for capture order with many images
+};
+
+/// Options of runColmapSfm; bound to `recto-cli reconstruct` flags.
+struct SfmOptions {
+  /// The colmap executable (default "colmap", looked up in PATH).
+  std::string colmapExecutable = "colmap";
+  /// Camera model to fit (default SIMPLE_RADIAL: one focal length and one radial term).
+  CameraModel cameraModel = CameraModel::SimpleRadial;
+  /// One shared camera for all images (default false: a zoom lens changes the intrinsics).
+  bool singleCamera = false;
+  /// Pairing strategy (default automatic).
+  MatcherKind matcher = MatcherKind::Automatic;
+  /// Largest set matched exhaustively in automatic mode (default 60).
+  int exhaustiveLimit = 60;
+  /// Images whose longer side exceeds this are downscaled for feature extraction (default 3200).
+  int maxImageSize = 3200;
+  /// Threads COLMAP may use (default 0: all cores).
+  int threads = 0;
+  /// Fewer registered images than this is a failure (default 3).
+  int minRegisteredImages = 3;
+  [[nodiscard]] Status Check() const;
+};
+
+/// What runColmapSfm produced.
+struct SfmResult {
+  SparseModel model;                   ///< the largest registered model
+  std::filesystem::path modelFolder;   ///< runFolder/sparse/0 (binary model)
+  int inputImages = 0;
+  int registeredImages = 0;
+  double seconds = 0.0;
+};
+
+/// Runs COLMAP on the photographs in `imageFolder`, writing database, sparse/ and log/ under
+/// `runFolder`. Errors say which step failed and where the log is: colmap missing (NotFound),
+/// crashed or failed (Internal), registered too few images (BadInput).
+Result<SfmResult> runColmapSfm(const std::filesystem::path& imageFolder, const std::filesystem::path& runFolder,
+                               const SfmOptions& options, const JobContext& context);
+
+}  // namespace recto::reconstruct

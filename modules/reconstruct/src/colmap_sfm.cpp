@@ -1,0 +1,174 @@
+#include "recto/reconstruct/colmap_sfm.h"
+
+#include <chrono>
+#include <functional>
+#include <optional>
+#include <regex>
+
+#include "recto/capture/image_probe.h"
+#include "recto/core/child_process.h"
+#include "recto/core/log.h"
+
+namespace recto::reconstruct {
+namespace fs = std::filesystem;
+namespace {
+
+// One COLMAP command: its arguments, the share of the whole run it stands for, and how to
+// read a progress fraction off its output.
+struct Step {
+  std::string name;       // for messages: "feature extraction"
+  std::string command;    // colmap sub-command
+  std::vector<std::string> arguments;
+  double begin, end;      // share of the run
+  std::function<std::optional<double>(const std::string&)> progressOf;
+};
+
+std::optional<double> fractionOf(const std::smatch& m, int done, int total) {
+  const double t = std::stod(m[std::size_t(total)].str());
+  return t > 0 ? std::optional<double>(std::stod(m[std::size_t(done)].str()) / t) : std::nullopt;
+}
+
+Status runStep(const Step& step, const SfmOptions& options, const fs::path& logFile, const JobContext& context) {
+  ChildProcessOptions child;
+  child.program = options.colmapExecutable;
+  child.arguments = {step.command};
+  child.arguments.insert(child.arguments.end(), step.arguments.begin(), step.arguments.end());
+  child.environment["QT_QPA_PLATFORM"] = "offscreen";  // COLMAP links Qt; there may be no display
+  child.logFile = logFile;
+  context.progress(step.begin, step.name);
+  auto result = runChildProcess(
+      child,
+      [&](std::string_view line) {
+        if (auto f = step.progressOf(std::string(line))) {
+          context.progress(step.begin + (step.end - step.begin) * std::min(1.0, *f), step.name);
+        }
+      },
+      context);
+  if (!result) {
+    if (result.error().code == ErrorCode::NotFound) {
+      return Error{ErrorCode::NotFound, "COLMAP is not available (" + result.error().message +
+                                            "); install the Debian package colmap"};
+    }
+    return result.error();
+  }
+  if (result->exitCode != 0 || result->signal != 0) {
+    std::string last = result->lastLines;
+    while (!last.empty() && last.back() == '\n') last.pop_back();
+    if (auto nl = last.rfind('\n'); nl != std::string::npos) last = last.substr(nl + 1);
+    return Error{ErrorCode::Internal, "COLMAP " + step.name + " failed (" +
+                                          (result->signal != 0 ? "killed by signal " + std::to_string(result->signal)
+                                                               : "exit " + std::to_string(result->exitCode)) +
+                                          "): " + last + " — see " + logFile.string()};
+  }
+  return {};
+}
+
+int countImages(const fs::path& folder) {
+  int n = 0;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(folder, ec)) n += e.is_regular_file() && capture::looksLikeImageFile(e.path());
+  return n;
+}
+
+}  // namespace
+
+Status SfmOptions::Check() const {
+  if (colmapExecutable.empty()) return Error{ErrorCode::BadInput, "SfmOptions.colmapExecutable is empty"};
+  if (exhaustiveLimit < 2) return Error{ErrorCode::BadInput, "SfmOptions.exhaustiveLimit must be at least 2"};
+  if (maxImageSize < 100) return Error{ErrorCode::BadInput, "SfmOptions.maxImageSize must be at least 100"};
+  if (threads < 0) return Error{ErrorCode::BadInput, "SfmOptions.threads must not be negative"};
+  if (minRegisteredImages < 2) return Error{ErrorCode::BadInput, "SfmOptions.minRegisteredImages must be at least 2"};
+  return {};
+}
+
+Result<SfmResult> runColmapSfm(const fs::path& imageFolder, const fs::path& runFolder, const SfmOptions& options,
+                               const JobContext& context) {
+  if (auto s = options.Check(); !s) return s.error();
+  const auto t0 = std::chrono::steady_clock::now();
+  std::error_code ec;
+  if (!fs::is_directory(imageFolder, ec)) return Error{ErrorCode::NotFound, "no image folder " + imageFolder.string()};
+  const int inputImages = countImages(imageFolder);
+  if (inputImages < options.minRegisteredImages) {
+    return Error{ErrorCode::BadInput, imageFolder.string() + " has " + std::to_string(inputImages) +
+                                          " photographs; structure from motion needs at least " +
+                                          std::to_string(options.minRegisteredImages)};
+  }
+  fs::create_directories(runFolder / "log", ec);
+  if (ec) return Error{ErrorCode::Io, "cannot create " + (runFolder / "log").string() + ": " + ec.message()};
+  // COLMAP's database is scratch: a fresh one per run, so a killed run never poisons the next.
+  const fs::path database = runFolder / "colmap.db";
+  fs::remove(database, ec);
+  fs::remove_all(runFolder / "sparse", ec);
+  fs::create_directories(runFolder / "sparse", ec);
+  const fs::path logFile = runFolder / "log" / "colmap.log";
+  const std::string threads = options.threads == 0 ? "-1" : std::to_string(options.threads);
+  const bool exhaustive = options.matcher == MatcherKind::Exhaustive ||
+                          (options.matcher == MatcherKind::Automatic && inputImages <= options.exhaustiveLimit);
+
+  const std::vector<Step> steps = {
+      {"feature extraction", "feature_extractor",
+       {"--database_path", database.string(), "--image_path", imageFolder.string(), "--ImageReader.camera_model",
+        cameraModelName(options.cameraModel), "--ImageReader.single_camera", options.singleCamera ? "1" : "0",
+        "--SiftExtraction.use_gpu", "0", "--SiftExtraction.num_threads", threads, "--SiftExtraction.max_image_size",
+        std::to_string(options.maxImageSize)},
+       0.0, 0.3,
+       [](const std::string& line) -> std::optional<double> {
+         static const std::regex re(R"(Processed file \[(\d+)/(\d+)\])");
+         std::smatch m;
+         return std::regex_search(line, m, re) ? fractionOf(m, 1, 2) : std::nullopt;
+       }},
+      {"matching", exhaustive ? "exhaustive_matcher" : "sequential_matcher",
+       {"--database_path", database.string(), "--SiftMatching.use_gpu", "0", "--SiftMatching.num_threads", threads},
+       0.3, 0.6,
+       [](const std::string& line) -> std::optional<double> {
+         static const std::regex block(R"(Matching block \[(\d+)/(\d+), (\d+)/(\d+)\])");
+         static const std::regex image(R"(Matching image \[(\d+)/(\d+)\])");
+         std::smatch m;
+         if (std::regex_search(line, m, block)) {
+           const double rows = std::stod(m[2].str()), cols = std::stod(m[4].str());
+           return ((std::stod(m[1].str()) - 1) * cols + std::stod(m[3].str())) / (rows * cols);
+         }
+         return std::regex_search(line, m, image) ? fractionOf(m, 1, 2) : std::nullopt;
+       }},
+      {"mapping", "mapper",
+       {"--database_path", database.string(), "--image_path", imageFolder.string(), "--output_path",
+        (runFolder / "sparse").string(), "--Mapper.num_threads", threads},
+       0.6, 1.0,
+       [inputImages](const std::string& line) -> std::optional<double> {
+         static const std::regex re(R"(Registering image #\d+ \((\d+)\))");
+         std::smatch m;
+         if (!std::regex_search(line, m, re)) return std::nullopt;
+         return std::stod(m[1].str()) / double(inputImages);
+       }},
+  };
+  for (const Step& step : steps) {
+    if (context.stopRequested()) return Error{ErrorCode::Cancelled, "structure from motion cancelled"};
+    if (auto s = runStep(step, options, logFile, context); !s) return s.error();
+  }
+
+  // COLMAP may split the scene into several models; keep the one with most cameras.
+  SfmResult result;
+  result.inputImages = inputImages;
+  for (const auto& entry : fs::directory_iterator(runFolder / "sparse", ec)) {
+    if (!entry.is_directory()) continue;
+    auto model = readColmapModel(entry.path());
+    if (!model) return model.error();
+    if (model->cameras.size() > result.model.cameras.size()) {
+      result.model = std::move(model).value();
+      result.modelFolder = entry.path();
+    }
+  }
+  result.registeredImages = int(result.model.cameras.size());
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (result.registeredImages < options.minRegisteredImages) {
+    return Error{ErrorCode::BadInput, "COLMAP registered only " + std::to_string(result.registeredImages) + " of " +
+                                          std::to_string(inputImages) +
+                                          " photographs (do they overlap and show one scene?) — see " + logFile.string()};
+  }
+  log::info("reconstruct", "registered " + std::to_string(result.registeredImages) + " of " +
+                               std::to_string(inputImages) + " images");
+  context.progress(1.0, "structure from motion done");
+  return result;
+}
+
+}  // namespace recto::reconstruct

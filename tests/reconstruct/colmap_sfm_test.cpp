@@ -1,0 +1,158 @@
+// COLMAP really runs: the kermit set (11 photos, 640×480) against the reference Bundler
+// reconstruction that ships with it, and the failure cases users meet.
+#include "recto/reconstruct/colmap_sfm.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <fstream>
+#include <map>
+
+#include "recto/core/child_process.h"
+#include "test_support.h"
+
+namespace recto::reconstruct {
+namespace {
+namespace fs = std::filesystem;
+
+// Camera centres of a Bundler v0.3 file, by camera index; unregistered cameras (f = 0) left out.
+std::map<int, Eigen::Vector3d> bundlerCentres(const fs::path& file) {
+  std::ifstream in(file);
+  std::string header;
+  std::getline(in, header);
+  int cameras = 0, points = 0;
+  in >> cameras >> points;
+  std::map<int, Eigen::Vector3d> centres;
+  for (int i = 0; i < cameras; ++i) {
+    double f, k1, k2;
+    Eigen::Matrix3d R;
+    Eigen::Vector3d t;
+    in >> f >> k1 >> k2;
+    for (int r = 0; r < 3; ++r) in >> R(r, 0) >> R(r, 1) >> R(r, 2);
+    in >> t(0) >> t(1) >> t(2);
+    if (f > 0) centres[i] = -R.transpose() * t;
+  }
+  return centres;
+}
+
+class ColmapSfm : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!programAvailable("colmap")) GTEST_SKIP() << "colmap is not installed";
+    data = test::sharedData();
+  }
+  std::optional<fs::path> data;
+  test::TempDir dir;
+};
+
+TEST_F(ColmapSfm, KermitRegistersEveryImageAndMatchesTheReference) {
+  if (!data) GTEST_SKIP() << "../shared/data is absent";
+  std::vector<double> fractions;
+  JobContext context([&](double f, std::string_view) { fractions.push_back(f); });
+  SfmOptions options;
+  options.threads = 2;
+  auto sfm = runColmapSfm(*data / "multiview/kermit/images", dir / "run", options, context);
+  ASSERT_TRUE(sfm.isOk()) << sfm.error().message;
+  EXPECT_EQ(sfm->inputImages, 11);
+  EXPECT_EQ(sfm->registeredImages, 11);
+  EXPECT_GT(sfm->model.points.size(), 500u);
+  EXPECT_LT(sfm->model.meanReprojectionError(), 1.5);
+  EXPECT_TRUE(std::is_sorted(fractions.begin(), fractions.end())) << "progress never goes back";
+  EXPECT_GT(fractions.size(), 20u) << "progress was parsed from COLMAP's output";
+  EXPECT_TRUE(fs::exists(dir / "run" / "log" / "colmap.log"));
+
+  // Camera centres agree with the reference reconstruction up to a similarity.
+  const auto reference = bundlerCentres(*data / "multiview/kermit/reference/bundle.out");
+  Eigen::Matrix3Xd ours(3, 0), theirs(3, 0);
+  for (const Camera& c : sfm->model.cameras) {
+    const int index = std::stoi(c.imageName.substr(6, 3));  // kermitNNN.jpg
+    if (!reference.count(index)) continue;
+    ours.conservativeResize(3, ours.cols() + 1);
+    theirs.conservativeResize(3, theirs.cols() + 1);
+    ours.col(ours.cols() - 1) = c.centre();
+    theirs.col(theirs.cols() - 1) = reference.at(index);
+  }
+  ASSERT_EQ(std::size_t(ours.cols()), reference.size()) << "every camera the reference registered is compared";
+  ASSERT_GE(ours.cols(), 8);
+  const Eigen::Matrix4d T = Eigen::umeyama(ours, theirs, true);
+  const Eigen::Matrix3Xd aligned = (T.topLeftCorner<3, 3>() * ours).colwise() + T.topRightCorner<3, 1>();
+  const double rms = std::sqrt((aligned - theirs).colwise().squaredNorm().mean());
+  const double extent = (theirs.colwise() - theirs.rowwise().mean()).colwise().norm().maxCoeff();
+  // The reference is Bundler's own solve (its two-term radial model, other features), so
+  // agreement is a few percent of the camera spread, evenly over the cameras (~3 % seen).
+  EXPECT_LT(rms / extent, 0.05) << "RMS " << rms << " over an extent of " << extent << "; residuals "
+                                << (aligned - theirs).colwise().norm();
+  // Control: pairing each camera with its neighbour's reference centre must fit far worse,
+  // so the comparison above can fail.
+  Eigen::Matrix3Xd shifted(3, theirs.cols());
+  for (Eigen::Index i = 0; i < theirs.cols(); ++i) shifted.col(i) = theirs.col((i + 1) % theirs.cols());
+  const Eigen::Matrix4d S = Eigen::umeyama(ours, shifted, true);
+  const Eigen::Matrix3Xd wrong = (S.topLeftCorner<3, 3>() * ours).colwise() + S.topRightCorner<3, 1>();
+  EXPECT_GT(std::sqrt((wrong - shifted).colwise().squaredNorm().mean()), 4 * rms);
+
+  // Our binary reader agrees with COLMAP's own conversion of the model to text.
+  ChildProcessOptions convert;
+  convert.program = "colmap";
+  convert.arguments = {"model_converter", "--input_path", sfm->modelFolder.string(), "--output_path",
+                       (dir / "text").string(), "--output_type", "TXT"};
+  convert.environment["QT_QPA_PLATFORM"] = "offscreen";
+  convert.logFile = dir / "convert.log";
+  fs::create_directories(dir / "text");
+  auto converted = runChildProcess(convert, nullptr, JobContext::none());
+  ASSERT_TRUE(converted.isOk() && converted->exitCode == 0);
+  auto text = readColmapModel(dir / "text");
+  ASSERT_TRUE(text.isOk()) << text.error().message;
+  ASSERT_EQ(text->cameras.size(), sfm->model.cameras.size());
+  for (std::size_t i = 0; i < text->cameras.size(); ++i) {
+    EXPECT_EQ(text->cameras[i].imageName, sfm->model.cameras[i].imageName);
+    EXPECT_TRUE(text->cameras[i].centre().isApprox(sfm->model.cameras[i].centre(), 1e-9));
+    ASSERT_EQ(text->cameras[i].intrinsics.params.size(), sfm->model.cameras[i].intrinsics.params.size());
+    for (std::size_t k = 0; k < text->cameras[i].intrinsics.params.size(); ++k) {
+      EXPECT_NEAR(text->cameras[i].intrinsics.params[k], sfm->model.cameras[i].intrinsics.params[k], 1e-9);
+    }
+  }
+  EXPECT_EQ(text->points.size(), sfm->model.points.size());
+}
+
+TEST_F(ColmapSfm, TooFewPhotographsIsBadInput) {
+  fs::create_directories(dir / "two");
+  test::writePhoto(dir / "two" / "a.jpg", 320, 240, 1);
+  test::writePhoto(dir / "two" / "b.jpg", 320, 240, 2);
+  auto sfm = runColmapSfm(dir / "two", dir / "run", {}, JobContext::none());
+  ASSERT_FALSE(sfm.isOk());
+  EXPECT_EQ(sfm.error().code, ErrorCode::BadInput);
+  EXPECT_NE(sfm.error().message.find("at least 3"), std::string::npos);
+}
+
+TEST_F(ColmapSfm, MissingColmapSaysSo) {
+  fs::create_directories(dir / "imgs");
+  for (int i = 0; i < 3; ++i) test::writePhoto(dir / "imgs" / ("p" + std::to_string(i) + ".jpg"), 320, 240, 1 + i);
+  SfmOptions options;
+  options.colmapExecutable = "/nonexistent/colmap";
+  auto sfm = runColmapSfm(dir / "imgs", dir / "run", options, JobContext::none());
+  ASSERT_FALSE(sfm.isOk());
+  EXPECT_EQ(sfm.error().code, ErrorCode::NotFound);
+  EXPECT_NE(sfm.error().message.find("COLMAP is not available"), std::string::npos) << sfm.error().message;
+}
+
+TEST_F(ColmapSfm, FeaturelessImagesFailWithTheLogNamed) {
+  fs::create_directories(dir / "black");
+  for (int i = 0; i < 4; ++i) test::writeUniformImage(dir / "black" / ("black" + std::to_string(i) + ".png"), 320, 240, 0);
+  auto sfm = runColmapSfm(dir / "black", dir / "run", {}, JobContext::none());
+  ASSERT_FALSE(sfm.isOk());
+  EXPECT_NE(sfm.error().message.find("colmap.log"), std::string::npos) << sfm.error().message;
+}
+
+TEST_F(ColmapSfm, StoppingCancels) {
+  if (!data) GTEST_SKIP() << "../shared/data is absent";
+  StopToken stop;
+  JobContext context([&](double f, std::string_view) {
+    if (f > 0.05) stop.requestStop();
+  }, &stop);
+  auto sfm = runColmapSfm(*data / "multiview/kermit/images", dir / "run", {}, context);
+  ASSERT_FALSE(sfm.isOk());
+  EXPECT_EQ(sfm.error().code, ErrorCode::Cancelled);
+}
+
+}  // namespace
+}  // namespace recto::reconstruct
