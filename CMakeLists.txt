@@ -20,6 +20,7 @@ find_package(OpenSSL REQUIRED)
 find_package(OpenImageIO REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenMP REQUIRED)
 
 if(RECTO_BUILD_TESTS)
   enable_testing()

@@ -2,6 +2,7 @@ add_subdirectory(core)
 add_subdirectory(mesh)
 add_subdirectory(capture)
 add_subdirectory(reconstruct)
+add_subdirectory(quality)
 # Modules under construction join the build as soon as their folder exists, unless listed in
 # RECTO_DISABLED_MODULES (for building the rest while one is half-written).
 set(RECTO_DISABLED_MODULES "" CACHE STRING "Optional modules to leave out, e.g. param;synth")
