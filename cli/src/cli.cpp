@@ -15,7 +15,7 @@ namespace {
 
 std::vector<Command> allCommands() {
   std::vector<Command> all;
-  for (auto group : {bookCommands, folioCommands, importCommands, fsckCommands, eventsCommands}) {
+  for (auto group : {bookCommands, folioCommands, importCommands, fsckCommands, eventsCommands, qualityCommands}) {
     auto commands = group();
     all.insert(all.end(), commands.begin(), commands.end());
   }

@@ -28,6 +28,7 @@ std::vector<Command> folioCommands();
 std::vector<Command> importCommands();
 std::vector<Command> fsckCommands();
 std::vector<Command> eventsCommands();
+std::vector<Command> qualityCommands();
 std::vector<Command> paramCommands();  // flatten (modules/param)
 std::vector<Command> synthCommands();  // synth (modules/synth)
 

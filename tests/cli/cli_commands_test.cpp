@@ -31,7 +31,7 @@ TEST(Cli, HelpWorksEverywhere) {
   auto top = test::runProcess(test::rectoCli(), {"--help"});
   EXPECT_EQ(top.exitCode, 0);
   for (const char* c : {"book create", "book info", "folio add", "folio list", "folio set", "side list", "side set",
-                        "import", "fsck", "events"}) {
+                        "import", "fsck", "events", "quality"}) {
     EXPECT_NE(top.out.find(c), std::string::npos) << c << " missing from the overview";
     std::vector<std::string> args;
     std::istringstream words(c);

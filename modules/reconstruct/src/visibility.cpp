@@ -71,6 +71,22 @@ Status VisibilityOptions::Check() const {
   return {};
 }
 
+Eigen::MatrixX3d normalsFacingCameras(const Eigen::MatrixX3d& V, const Eigen::MatrixX3d& N,
+                                      const std::vector<Camera>& cameras) {
+  Eigen::Index front = 0, back = 0;
+  for (Eigen::Index v = 0; v < V.rows(); ++v) {
+    bool anyFront = false, anyBack = false;
+    for (const Camera& c : cameras) {
+      const double side = N.row(v).dot(c.centre() - V.row(v).transpose());
+      anyFront |= side > 0;
+      anyBack |= side < 0;
+    }
+    front += anyFront;
+    back += anyBack;
+  }
+  return back > front ? Eigen::MatrixX3d(-N) : N;
+}
+
 Result<Visibility> computeVisibility(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, const Eigen::MatrixX3d& N,
                                      const std::vector<Camera>& cameras, const VisibilityOptions& options,
                                      const JobContext& context) {

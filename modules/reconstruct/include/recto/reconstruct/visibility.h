@@ -30,6 +30,12 @@ struct Visibility {
   [[nodiscard]] bool sees(std::size_t camera, Eigen::Index vertex) const { return visible[camera][std::size_t(vertex)]; }
 };
 
+/// Vertex normals turned, all together, to face the cameras: a mesh's winding may point
+/// either way, and a sheet is photographed from its front. Returns N or −N, whichever has
+/// more vertices facing at least one camera centre.
+Eigen::MatrixX3d normalsFacingCameras(const Eigen::MatrixX3d& V, const Eigen::MatrixX3d& N,
+                                      const std::vector<Camera>& cameras);
+
 /// For every camera and vertex: in front of the camera, inside the image, facing it (by the
 /// vertex normal N) and not occluded by the mesh. V #V×3, F #F×3, N #V×3 unit normals, all in
 /// the cameras' frame. Progress per camera.

@@ -1,0 +1,136 @@
+// recto-cli quality: effective DPI and anisotropy maps of any mesh seen by COLMAP cameras.
+#include <nlohmann/json.hpp>
+
+#include <iostream>
+
+#include "command.h"
+#include "recto/core/durable_file.h"
+#include "recto/mesh/mesh_io.h"
+#include "recto/quality/effective_dpi.h"
+#include "recto/quality/quality_report.h"
+#include "recto/reconstruct/colmap_model.h"
+
+namespace recto::cli {
+namespace fs = std::filesystem;
+namespace {
+
+nlohmann::json histogramJson(const quality::Histogram& h) { return {{"edges", h.edges}, {"area_mm2", h.weights}}; }
+
+nlohmann::json summaryJson(const quality::QualitySummary& s, const quality::QualityThresholds& t) {
+  return {{"area_mm2", s.areaMm2},
+          {"unseen_area_mm2", s.unseenAreaMm2},
+          {"fraction_at_minimum", s.fractionAtMinimum},
+          {"fraction_at_ideal", s.fractionAtIdeal},
+          {"percentile5_dpi", s.percentile5Dpi},
+          {"median_dpi", s.medianDpi},
+          {"median_anisotropy", s.medianAnisotropy},
+          {"verdict", quality::toString(s.verdict)},
+          {"thresholds", {{"minimum_dpi", t.minimumDpi}, {"ideal_dpi", t.idealDpi}, {"pass_area_fraction", t.passAreaFraction}}},
+          {"dpi_histogram", histogramJson(s.dpiHistogram)},
+          {"anisotropy_histogram", histogramJson(s.anisotropyHistogram)}};
+}
+
+Result<double> positiveNumber(const Args& args, const std::string& name, double fallback) {
+  auto v = args.value(name);
+  if (!v) return fallback;
+  try {
+    std::size_t used = 0;
+    const double x = std::stod(*v, &used);
+    if (used == v->size() && x > 0) return x;
+  } catch (const std::exception&) {
+  }
+  return Error{ErrorCode::BadInput, "--" + name + " must be a positive number, not \"" + *v + "\""};
+}
+
+int qualityOfMesh(const Args& args) {
+  auto meshPath = args.required("mesh");
+  auto camerasPath = args.required("cameras");
+  auto outPath = args.required("out");
+  for (const auto* r : {&meshPath, &camerasPath, &outPath}) {
+    if (!*r) return fail(r->error());
+  }
+  auto mmPerUnit = positiveNumber(args, "mm-per-unit", 1.0);
+  if (!mmPerUnit) return fail(mmPerUnit.error());
+  quality::QualityThresholds thresholds;
+  auto minimum = positiveNumber(args, "minimum-dpi", thresholds.minimumDpi);
+  auto ideal = positiveNumber(args, "ideal-dpi", thresholds.idealDpi);
+  if (!minimum) return fail(minimum.error());
+  if (!ideal) return fail(ideal.error());
+  thresholds.minimumDpi = *minimum;
+  thresholds.idealDpi = *ideal;
+  if (auto s = thresholds.Check(); !s) return fail(s.error());
+
+  auto mesh = mesh::readMesh(*meshPath);
+  if (!mesh) return fail(mesh.error());
+  if (auto s = mesh::validateMesh(*mesh); !s) return fail({ErrorCode::BadInput, *meshPath + ": " + s.error().message});
+  auto model = reconstruct::readColmapModel(*camerasPath);
+  if (!model) return fail(model.error());
+  if (model->cameras.empty()) return fail({ErrorCode::BadInput, *camerasPath + ": the model has no cameras"});
+  if (auto images = args.value("images")) {
+    for (const auto& c : model->cameras) {
+      if (!fs::exists(fs::path(*images) / c.imageName)) {
+        return fail({ErrorCode::NotFound, "camera image " + c.imageName + " is not in " + *images});
+      }
+    }
+  }
+
+  TerminalProgress progress(!args.flag("json"));
+  const Eigen::MatrixX3d N = reconstruct::normalsFacingCameras(mesh->V, mesh::vertexNormals(mesh->V, mesh->F), model->cameras);
+  auto visibility = reconstruct::computeVisibility(mesh->V, mesh->F, N, model->cameras, {}, progress.context());
+  if (!visibility) return fail(visibility.error());
+  auto views = reconstruct::selectViews(mesh->V, N, model->cameras, *visibility, {});
+  if (!views) return fail(views.error());
+  const quality::DpiMaps maps = quality::computeDpiMaps(mesh->V, N, model->cameras, *visibility, *views, *mmPerUnit);
+  // Areas in mm² for the summary.
+  const Eigen::MatrixX3d Vmm = mesh->V * *mmPerUnit;
+  const quality::QualitySummary weighted = quality::summarise(Vmm, mesh->F, maps.dpi, maps.anisotropy, thresholds);
+  const quality::QualitySummary sharpest = quality::summarise(Vmm, mesh->F, maps.bestDpi, maps.bestAnisotropy, thresholds);
+
+  const fs::path out = *outPath;
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (ec) return fail({ErrorCode::Io, "cannot create " + out.string() + ": " + ec.message()});
+  mesh::TriangleMesh result;
+  result.V = mesh->V;
+  result.F = mesh->F;
+  result.vertexScalars["dpi"] = maps.dpi;
+  result.vertexScalars["anisotropy"] = maps.anisotropy;
+  result.vertexScalars["best_dpi"] = maps.bestDpi;
+  result.vertexScalars["camera"] = maps.camera.cast<double>();
+  if (auto s = mesh::writePly(out / "quality.ply", result); !s) return fail(s.error());
+  const nlohmann::json report = {{"mesh", *meshPath},
+                                 {"cameras", model->cameras.size()},
+                                 {"vertices", mesh->V.rows()},
+                                 {"mm_per_unit", *mmPerUnit},
+                                 {"most_weighted_camera", summaryJson(weighted, thresholds)},
+                                 {"best_resolution_camera", summaryJson(sharpest, thresholds)}};
+  if (auto s = writeFileDurably(out / "quality.json", report.dump(2)); !s) return fail(s.error());
+  if (args.flag("json")) {
+    printJson(report.dump(2));
+  } else {
+    std::cout << "quality: " << quality::toString(weighted.verdict) << " — " << int(weighted.fractionAtMinimum * 1000) / 10.0
+              << " % of the area at ≥ " << thresholds.minimumDpi << " DPI, " << int(weighted.fractionAtIdeal * 1000) / 10.0
+              << " % at ≥ " << thresholds.idealDpi << " DPI, 5th percentile " << int(weighted.percentile5Dpi) << " DPI\n"
+              << "wrote " << (out / "quality.ply").string() << " and " << (out / "quality.json").string() << "\n";
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+std::vector<Command> qualityCommands() {
+  return {
+      {"quality", "--mesh MESH --cameras MODEL --out DIR [--images DIR]",
+       "Effective DPI and anisotropy per vertex of a mesh seen by COLMAP cameras, with area-weighted figures.",
+       {{"mesh", true, "FILE: mesh (.ply, .obj, .off) in the cameras' frame"},
+        {"cameras", true, "DIR: COLMAP model folder (cameras and images, .txt or .bin)"},
+        {"images", true, "DIR: the photographs (checked to exist)"},
+        {"out", true, "DIR: where quality.ply and quality.json go"},
+        {"mm-per-unit", true, "X: millimetres per model unit (default 1)"},
+        {"minimum-dpi", true, "D: archival minimum (default 300)"},
+        {"ideal-dpi", true, "D: archival ideal (default 600)"}},
+       qualityOfMesh},
+  };
+}
+
+}  // namespace recto::cli
