@@ -7,6 +7,7 @@
 #include "recto/core/durable_file.h"
 #include "recto/mesh/mesh_io.h"
 #include "recto/quality/effective_dpi.h"
+#include "recto/quality/heat_map.h"
 #include "recto/quality/quality_report.h"
 #include "recto/reconstruct/colmap_model.h"
 
@@ -98,6 +99,21 @@ int qualityOfMesh(const Args& args) {
   result.vertexScalars["best_dpi"] = maps.bestDpi;
   result.vertexScalars["camera"] = maps.camera.cast<double>();
   if (auto s = mesh::writePly(out / "quality.ply", result); !s) return fail(s.error());
+  quality::HeatMapOptions dpiScale;
+  dpiScale.marks = {thresholds.minimumDpi, thresholds.idealDpi};
+  if (auto s = quality::writeHeatMap(out / "dpi.png", quality::renderHeatMap(mesh->V, mesh->F, N, maps.dpi, dpiScale)); !s) {
+    return fail(s.error());
+  }
+  quality::HeatMapOptions anisotropyScale;
+  anisotropyScale.minimum = 1.0;
+  anisotropyScale.maximum = 4.0;
+  anisotropyScale.marks = {2.0};
+  anisotropyScale.unit = "";
+  if (auto s = quality::writeHeatMap(out / "anisotropy.png",
+                                     quality::renderHeatMap(mesh->V, mesh->F, N, maps.anisotropy, anisotropyScale));
+      !s) {
+    return fail(s.error());
+  }
   const nlohmann::json report = {{"mesh", *meshPath},
                                  {"cameras", model->cameras.size()},
                                  {"vertices", mesh->V.rows()},
@@ -111,7 +127,7 @@ int qualityOfMesh(const Args& args) {
     std::cout << "quality: " << quality::toString(weighted.verdict) << " — " << int(weighted.fractionAtMinimum * 1000) / 10.0
               << " % of the area at ≥ " << thresholds.minimumDpi << " DPI, " << int(weighted.fractionAtIdeal * 1000) / 10.0
               << " % at ≥ " << thresholds.idealDpi << " DPI, 5th percentile " << int(weighted.percentile5Dpi) << " DPI\n"
-              << "wrote " << (out / "quality.ply").string() << " and " << (out / "quality.json").string() << "\n";
+              << "wrote quality.ply, quality.json, dpi.png and anisotropy.png in " << out.string() << "\n";
   }
   return kExitOk;
 }
@@ -121,7 +137,7 @@ int qualityOfMesh(const Args& args) {
 std::vector<Command> qualityCommands() {
   return {
       {"quality", "--mesh MESH --cameras MODEL --out DIR [--images DIR]",
-       "Effective DPI and anisotropy per vertex of a mesh seen by COLMAP cameras, with area-weighted figures.",
+       "Effective DPI and anisotropy per vertex of a mesh seen by COLMAP cameras: PLY, JSON figures, heat maps.",
        {{"mesh", true, "FILE: mesh (.ply, .obj, .off) in the cameras' frame"},
         {"cameras", true, "DIR: COLMAP model folder (cameras and images, .txt or .bin)"},
         {"images", true, "DIR: the photographs (checked to exist)"},
