@@ -1,6 +1,6 @@
 # The Qt Widgets workstation: main window, docks, views, item models, undo commands.
 # GLOBAL: app/ links recto::ui and needs the Qt targets too.
-find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Concurrent LinguistTools GLOBAL)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Concurrent OpenGL OpenGLWidgets LinguistTools GLOBAL)
 
 add_library(recto_ui STATIC
   book_session.cpp
@@ -23,11 +23,13 @@ add_library(recto_ui STATIC
   models/paradata_model.cpp
   models/status_icons.cpp
   models/thumbnail_model.cpp
+  views/mesh_view.cpp
+  views/mesh_viewer.cpp
   views/side_view.cpp)
 add_library(recto::ui ALIAS recto_ui)
 set_target_properties(recto_ui PROPERTIES AUTOMOC ON)
 target_include_directories(recto_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(recto_ui PUBLIC Qt6::Widgets Qt6::Concurrent recto::db recto::capture)
+target_link_libraries(recto_ui PUBLIC Qt6::Widgets Qt6::Concurrent Qt6::OpenGLWidgets recto::db recto::capture recto::mesh recto::quality)
 recto_target_defaults(recto_ui)
 
 # German and French, compiled to .qm at build time and embedded under :/i18n/.

@@ -29,6 +29,7 @@
 #include "qt_text.h"
 #include "recent_books.h"
 #include "recto/core/version.h"
+#include "views/mesh_viewer.h"
 #include "views/side_view.h"
 
 namespace recto::ui {
@@ -103,6 +104,8 @@ void MainWindow::createActions() {
           &MainWindow::showNewBookDialog);
   connect(addAction(QStringLiteral("openBook"), tr("&Open Book…"), QKeySequence::Open), &QAction::triggered, this,
           &MainWindow::showOpenBookDialog);
+  connect(addAction(QStringLiteral("openMesh"), tr("Open &Mesh…"), QKeySequence(Qt::CTRL | Qt::Key_M)),
+          &QAction::triggered, this, &MainWindow::showOpenMeshDialog);
   connect(addAction(QStringLiteral("closeBook"), tr("&Close Book"), QKeySequence()), &QAction::triggered, this,
           &MainWindow::closeBook);
   QAction* quit = addAction(QStringLiteral("quit"), tr("&Quit"), QKeySequence(Qt::CTRL | Qt::Key_Q));
@@ -145,6 +148,7 @@ void MainWindow::createMenus() {
   file->addAction(action(QStringLiteral("openBook")));
   recentMenu_ = file->addMenu(tr("Recent &Books"));
   connect(recentMenu_, &QMenu::aboutToShow, this, &MainWindow::rebuildRecentMenu);
+  file->addAction(action(QStringLiteral("openMesh")));
   file->addAction(action(QStringLiteral("closeBook")));
   file->addSeparator();
   file->addAction(action(QStringLiteral("quit")));
@@ -304,6 +308,25 @@ SideView* MainWindow::openSideView(qint64 sideId) {
   window->showMaximized();
   mdi_->setActiveSubWindow(window);
   return view;
+}
+
+MeshViewer* MainWindow::openMeshView(const QString& path) {
+  auto viewer = std::make_unique<MeshViewer>();
+  if (auto loaded = viewer->load(toPath(path)); !loaded) {
+    showError(this, tr("Cannot open mesh %1").arg(QFileInfo(path).fileName()), qs(loaded.error().message));
+    return nullptr;
+  }
+  QMdiSubWindow* window = mdi_->addSubWindow(viewer.get());
+  window->setAttribute(Qt::WA_DeleteOnClose);
+  window->showMaximized();
+  mdi_->setActiveSubWindow(window);
+  return viewer.release();
+}
+
+void MainWindow::showOpenMeshDialog() {
+  const QString path = QFileDialog::getOpenFileName(this, tr("Open Mesh"), QString(),
+                                                    tr("Meshes (*.ply *.obj *.off);;All files (*)"));
+  if (!path.isEmpty()) openMeshView(path);
 }
 
 void MainWindow::refresh() {

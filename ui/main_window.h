@@ -23,6 +23,7 @@ class CatalogueDock;
 class LogDock;
 class ParadataDock;
 class PropertiesDock;
+class MeshViewer;
 class SideView;
 
 class MainWindow : public QMainWindow {
@@ -57,6 +58,9 @@ class MainWindow : public QMainWindow {
   /// Shows (opening if needed) the side view of `sideId` in the MDI area.
   SideView* openSideView(qint64 sideId);
   void refresh();
+  /// Opens a mesh file (e.g. a reconstruction or a quality.ply) in a 3D view; null on failure.
+  MeshViewer* openMeshView(const QString& path);
+  void showOpenMeshDialog();
 
   void showNewBookDialog();
   void showOpenBookDialog();

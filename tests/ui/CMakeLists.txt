@@ -20,3 +20,16 @@ if(XVFB_RUN)
   set_tests_properties(recto_ui_xvfb PROPERTIES TIMEOUT 240 LABELS "ui"
     ENVIRONMENT "QT_QPA_PLATFORM=xcb;RECTO_SCREENSHOT=${CMAKE_BINARY_DIR}/screenshots/main-window-xcb.png")
 endif()
+
+# The OpenGL 3D view: only meaningful where there is a GL context, so it runs under Xvfb.
+add_executable(recto_mesh_view_test mesh_view_test.cpp)
+set_target_properties(recto_mesh_view_test PROPERTIES AUTOMOC ON)
+target_link_libraries(recto_mesh_view_test PRIVATE recto::ui Qt6::Test recto_testsupport)
+target_compile_definitions(recto_mesh_view_test PRIVATE RECTO_SCREENSHOT_DIR="${CMAKE_BINARY_DIR}/screenshots")
+recto_target_defaults(recto_mesh_view_test)
+if(XVFB_RUN)
+  add_test(NAME recto_mesh_view_xvfb
+    COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:recto_mesh_view_test>)
+  set_tests_properties(recto_mesh_view_xvfb PROPERTIES TIMEOUT 120 LABELS "ui"
+    ENVIRONMENT "QT_QPA_PLATFORM=xcb;LIBGL_ALWAYS_SOFTWARE=1")
+endif()
