@@ -11,6 +11,10 @@
         <source>Cannot add folio %1</source>
         <translation>Blatt %1 kann nicht hinzugefügt werden</translation>
     </message>
+    <message>
+        <source>Cannot undo adding folio %1</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>EditFolioCommand</name>
@@ -87,17 +91,6 @@
     </message>
 </context>
 <context>
-    <name>main</name>
-    <message>
-        <source>Digitise and virtually restore damaged parchment books.</source>
-        <translation>Beschädigte Pergamentbücher digitalisieren und virtuell restaurieren.</translation>
-    </message>
-    <message>
-        <source>Book folder (NAME.recto) to open.</source>
-        <translation>Zu öffnender Buchordner (NAME.recto).</translation>
-    </message>
-</context>
-<context>
     <name>recto::ui::CatalogueDock</name>
     <message>
         <source>Catalogue</source>
@@ -136,7 +129,10 @@
     </message>
     <message numerus="yes">
         <source>%1: %2, %n image(s)</source>
-        <translation><numerusform>%1: %2, %n Bild</numerusform><numerusform>%1: %2, %n Bilder</numerusform></translation>
+        <translation>
+            <numerusform>%1: %2, %n Bild</numerusform>
+            <numerusform>%1: %2, %n Bilder</numerusform>
+        </translation>
     </message>
     <message>
         <source>blank</source>
@@ -144,7 +140,10 @@
     </message>
     <message numerus="yes">
         <source>%n folio(s)</source>
-        <translation><numerusform>%n Blatt</numerusform><numerusform>%n Blätter</numerusform></translation>
+        <translation>
+            <numerusform>%n Blatt</numerusform>
+            <numerusform>%n Blätter</numerusform>
+        </translation>
     </message>
     <message>
         <source>Name</source>
@@ -183,7 +182,10 @@
     </message>
     <message numerus="yes">
         <source>%n image(s) imported into %1.</source>
-        <translation><numerusform>%n Bild in %1 importiert.</numerusform><numerusform>%n Bilder in %1 importiert.</numerusform></translation>
+        <translation>
+            <numerusform>%n Bild in %1 importiert.</numerusform>
+            <numerusform>%n Bilder in %1 importiert.</numerusform>
+        </translation>
     </message>
     <message>
         <source>The import was cancelled.</source>
@@ -191,11 +193,17 @@
     </message>
     <message numerus="yes">
         <source>%n duplicate(s) skipped, </source>
-        <translation><numerusform>%n Duplikat übersprungen, </numerusform><numerusform>%n Duplikate übersprungen, </numerusform></translation>
+        <translation>
+            <numerusform>%n Duplikat übersprungen, </numerusform>
+            <numerusform>%n Duplikate übersprungen, </numerusform>
+        </translation>
     </message>
     <message numerus="yes">
         <source>%n file(s) rejected.</source>
-        <translation><numerusform>%n Datei abgelehnt.</numerusform><numerusform>%n Dateien abgelehnt.</numerusform></translation>
+        <translation>
+            <numerusform>%n Datei abgelehnt.</numerusform>
+            <numerusform>%n Dateien abgelehnt.</numerusform>
+        </translation>
     </message>
     <message>
         <source>Rejected %1: %2</source>
@@ -349,7 +357,10 @@
     </message>
     <message numerus="yes">
         <source>Imported %n image(s) into %1</source>
-        <translation><numerusform>%n Bild in %1 importiert</numerusform><numerusform>%n Bilder in %1 importiert</numerusform></translation>
+        <translation>
+            <numerusform>%n Bild in %1 importiert</numerusform>
+            <numerusform>%n Bilder in %1 importiert</numerusform>
+        </translation>
     </message>
     <message>
         <source>Import into %1 failed</source>
@@ -373,15 +384,24 @@
     </message>
     <message numerus="yes">
         <source>%n folio(s)</source>
-        <translation><numerusform>%n Blatt</numerusform><numerusform>%n Blätter</numerusform></translation>
+        <translation>
+            <numerusform>%n Blatt</numerusform>
+            <numerusform>%n Blätter</numerusform>
+        </translation>
     </message>
     <message numerus="yes">
         <source>%n side(s)</source>
-        <translation><numerusform>%n Seite</numerusform><numerusform>%n Seiten</numerusform></translation>
+        <translation>
+            <numerusform>%n Seite</numerusform>
+            <numerusform>%n Seiten</numerusform>
+        </translation>
     </message>
     <message numerus="yes">
         <source>%n image(s)</source>
-        <translation><numerusform>%n Bild</numerusform><numerusform>%n Bilder</numerusform></translation>
+        <translation>
+            <numerusform>%n Bild</numerusform>
+            <numerusform>%n Bilder</numerusform>
+        </translation>
     </message>
     <message>
         <source>Open book (a NAME.recto folder)</source>
@@ -392,8 +412,8 @@
         <translation>Blatt hinzufügen</translation>
     </message>
     <message>
-        <source>Label of the new folio (letters, digits, '.', '-', '_'):</source>
-        <translation>Bezeichnung des neuen Blatts (Buchstaben, Ziffern, '.', '-', '_'):</translation>
+        <source>Label of the new folio (letters, digits, &apos;.&apos;, &apos;-&apos;, &apos;_&apos;):</source>
+        <translation>Bezeichnung des neuen Blatts (Buchstaben, Ziffern, &apos;.&apos;, &apos;-&apos;, &apos;_&apos;):</translation>
     </message>
     <message>
         <source>Select a side in the Catalogue to import images into it.</source>
@@ -414,6 +434,45 @@
     <message>
         <source>An import is still running. Stop it after the current file and quit?</source>
         <translation>Ein Import läuft noch. Nach der aktuellen Datei anhalten und beenden?</translation>
+    </message>
+    <message>
+        <source>Open &amp;Mesh…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot open mesh %1</source>
+        <translation>Netz %1 kann nicht geöffnet werden</translation>
+    </message>
+    <message>
+        <source>Open Mesh</source>
+        <translation>Netz öffnen</translation>
+    </message>
+    <message>
+        <source>Meshes (*.ply *.obj *.off);;All files (*)</source>
+        <translation>Netze (*.ply *.obj *.off);;Alle Dateien (*)</translation>
+    </message>
+</context>
+<context>
+    <name>recto::ui::MeshViewer</name>
+    <message>
+        <source>Colour by:</source>
+        <translation>Färben nach:</translation>
+    </message>
+    <message>
+        <source>Drag to turn, right-drag to pan, wheel to zoom, R to reset</source>
+        <translation>Ziehen zum Drehen, rechts ziehen zum Verschieben, Mausrad zum Zoomen, R zum Zurücksetzen</translation>
+    </message>
+    <message>
+        <source>Shaded</source>
+        <translation>Schattiert</translation>
+    </message>
+    <message>
+        <source>Texture</source>
+        <translation>Textur</translation>
+    </message>
+    <message>
+        <source>%1: %2 (dark blue) to %3 (pale yellow); grey = unseen</source>
+        <translation>%1: %2 (dunkelblau) bis %3 (hellgelb); grau = nicht gesehen</translation>
     </message>
 </context>
 <context>
@@ -471,7 +530,7 @@
         <translation>Wo das Buch angelegt wird</translation>
     </message>
     <message>
-        <source>Enter a name for the book's folder.</source>
+        <source>Enter a name for the book&apos;s folder.</source>
         <translation>Geben Sie einen Namen für den Buchordner ein.</translation>
     </message>
     <message>
@@ -644,7 +703,10 @@
     </message>
     <message numerus="yes">
         <source>%1: %2, %n image(s)</source>
-        <translation><numerusform>%1: %2, %n Bild</numerusform><numerusform>%1: %2, %n Bilder</numerusform></translation>
+        <translation>
+            <numerusform>%1: %2, %n Bild</numerusform>
+            <numerusform>%1: %2, %n Bilder</numerusform>
+        </translation>
     </message>
     <message>
         <source>No folio selected</source>
@@ -711,7 +773,10 @@
     </message>
     <message numerus="yes">
         <source>%1 · %2 · %n image(s) — drop image files here to import them.</source>
-        <translation><numerusform>%1 · %2 · %n Bild — Bilddateien hierher ziehen, um sie zu importieren.</numerusform><numerusform>%1 · %2 · %n Bilder — Bilddateien hierher ziehen, um sie zu importieren.</numerusform></translation>
+        <translation>
+            <numerusform>%1 · %2 · %n Bild — Bilddateien hierher ziehen, um sie zu importieren.</numerusform>
+            <numerusform>%1 · %2 · %n Bilder — Bilddateien hierher ziehen, um sie zu importieren.</numerusform>
+        </translation>
     </message>
     <message>
         <source>%1 × %2 px, %3, %4</source>

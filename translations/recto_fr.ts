@@ -11,6 +11,10 @@
         <source>Cannot add folio %1</source>
         <translation>Impossible d’ajouter le folio %1</translation>
     </message>
+    <message>
+        <source>Cannot undo adding folio %1</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>EditFolioCommand</name>
@@ -87,17 +91,6 @@
     </message>
 </context>
 <context>
-    <name>main</name>
-    <message>
-        <source>Digitise and virtually restore damaged parchment books.</source>
-        <translation>Numériser et restaurer virtuellement des livres de parchemin endommagés.</translation>
-    </message>
-    <message>
-        <source>Book folder (NAME.recto) to open.</source>
-        <translation>Dossier du livre à ouvrir (NOM.recto).</translation>
-    </message>
-</context>
-<context>
     <name>recto::ui::CatalogueDock</name>
     <message>
         <source>Catalogue</source>
@@ -136,7 +129,10 @@
     </message>
     <message numerus="yes">
         <source>%1: %2, %n image(s)</source>
-        <translation><numerusform>%1 : %2, %n image</numerusform><numerusform>%1 : %2, %n images</numerusform></translation>
+        <translation>
+            <numerusform>%1 : %2, %n image</numerusform>
+            <numerusform>%1 : %2, %n images</numerusform>
+        </translation>
     </message>
     <message>
         <source>blank</source>
@@ -144,7 +140,10 @@
     </message>
     <message numerus="yes">
         <source>%n folio(s)</source>
-        <translation><numerusform>%n folio</numerusform><numerusform>%n folios</numerusform></translation>
+        <translation>
+            <numerusform>%n folio</numerusform>
+            <numerusform>%n folios</numerusform>
+        </translation>
     </message>
     <message>
         <source>Name</source>
@@ -183,7 +182,10 @@
     </message>
     <message numerus="yes">
         <source>%n image(s) imported into %1.</source>
-        <translation><numerusform>%n image importée dans %1.</numerusform><numerusform>%n images importées dans %1.</numerusform></translation>
+        <translation>
+            <numerusform>%n image importée dans %1.</numerusform>
+            <numerusform>%n images importées dans %1.</numerusform>
+        </translation>
     </message>
     <message>
         <source>The import was cancelled.</source>
@@ -191,11 +193,17 @@
     </message>
     <message numerus="yes">
         <source>%n duplicate(s) skipped, </source>
-        <translation><numerusform>%n doublon ignoré, </numerusform><numerusform>%n doublons ignorés, </numerusform></translation>
+        <translation>
+            <numerusform>%n doublon ignoré, </numerusform>
+            <numerusform>%n doublons ignorés, </numerusform>
+        </translation>
     </message>
     <message numerus="yes">
         <source>%n file(s) rejected.</source>
-        <translation><numerusform>%n fichier refusé.</numerusform><numerusform>%n fichiers refusés.</numerusform></translation>
+        <translation>
+            <numerusform>%n fichier refusé.</numerusform>
+            <numerusform>%n fichiers refusés.</numerusform>
+        </translation>
     </message>
     <message>
         <source>Rejected %1: %2</source>
@@ -349,7 +357,10 @@
     </message>
     <message numerus="yes">
         <source>Imported %n image(s) into %1</source>
-        <translation><numerusform>%n image importée dans %1</numerusform><numerusform>%n images importées dans %1</numerusform></translation>
+        <translation>
+            <numerusform>%n image importée dans %1</numerusform>
+            <numerusform>%n images importées dans %1</numerusform>
+        </translation>
     </message>
     <message>
         <source>Import into %1 failed</source>
@@ -373,15 +384,24 @@
     </message>
     <message numerus="yes">
         <source>%n folio(s)</source>
-        <translation><numerusform>%n folio</numerusform><numerusform>%n folios</numerusform></translation>
+        <translation>
+            <numerusform>%n folio</numerusform>
+            <numerusform>%n folios</numerusform>
+        </translation>
     </message>
     <message numerus="yes">
         <source>%n side(s)</source>
-        <translation><numerusform>%n face</numerusform><numerusform>%n faces</numerusform></translation>
+        <translation>
+            <numerusform>%n face</numerusform>
+            <numerusform>%n faces</numerusform>
+        </translation>
     </message>
     <message numerus="yes">
         <source>%n image(s)</source>
-        <translation><numerusform>%n image</numerusform><numerusform>%n images</numerusform></translation>
+        <translation>
+            <numerusform>%n image</numerusform>
+            <numerusform>%n images</numerusform>
+        </translation>
     </message>
     <message>
         <source>Open book (a NAME.recto folder)</source>
@@ -392,8 +412,8 @@
         <translation>Ajouter un folio</translation>
     </message>
     <message>
-        <source>Label of the new folio (letters, digits, '.', '-', '_'):</source>
-        <translation>Cote du nouveau folio (lettres, chiffres, '.', '-', '_') :</translation>
+        <source>Label of the new folio (letters, digits, &apos;.&apos;, &apos;-&apos;, &apos;_&apos;):</source>
+        <translation>Cote du nouveau folio (lettres, chiffres, &apos;.&apos;, &apos;-&apos;, &apos;_&apos;) :</translation>
     </message>
     <message>
         <source>Select a side in the Catalogue to import images into it.</source>
@@ -414,6 +434,45 @@
     <message>
         <source>An import is still running. Stop it after the current file and quit?</source>
         <translation>Une importation est en cours. L’arrêter après le fichier en cours et quitter ?</translation>
+    </message>
+    <message>
+        <source>Open &amp;Mesh…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot open mesh %1</source>
+        <translation>Impossible d’ouvrir le maillage %1</translation>
+    </message>
+    <message>
+        <source>Open Mesh</source>
+        <translation>Ouvrir un maillage</translation>
+    </message>
+    <message>
+        <source>Meshes (*.ply *.obj *.off);;All files (*)</source>
+        <translation>Maillages (*.ply *.obj *.off);;Tous les fichiers (*)</translation>
+    </message>
+</context>
+<context>
+    <name>recto::ui::MeshViewer</name>
+    <message>
+        <source>Colour by:</source>
+        <translation>Colorer selon :</translation>
+    </message>
+    <message>
+        <source>Drag to turn, right-drag to pan, wheel to zoom, R to reset</source>
+        <translation>Glisser pour tourner, clic droit pour déplacer, molette pour zoomer, R pour réinitialiser</translation>
+    </message>
+    <message>
+        <source>Shaded</source>
+        <translation>Ombré</translation>
+    </message>
+    <message>
+        <source>Texture</source>
+        <translation>Texture</translation>
+    </message>
+    <message>
+        <source>%1: %2 (dark blue) to %3 (pale yellow); grey = unseen</source>
+        <translation>%1 : de %2 (bleu foncé) à %3 (jaune pâle) ; gris = non vu</translation>
     </message>
 </context>
 <context>
@@ -471,7 +530,7 @@
         <translation>Où créer le livre</translation>
     </message>
     <message>
-        <source>Enter a name for the book's folder.</source>
+        <source>Enter a name for the book&apos;s folder.</source>
         <translation>Saisissez un nom pour le dossier du livre.</translation>
     </message>
     <message>
@@ -644,7 +703,10 @@
     </message>
     <message numerus="yes">
         <source>%1: %2, %n image(s)</source>
-        <translation><numerusform>%1 : %2, %n image</numerusform><numerusform>%1 : %2, %n images</numerusform></translation>
+        <translation>
+            <numerusform>%1 : %2, %n image</numerusform>
+            <numerusform>%1 : %2, %n images</numerusform>
+        </translation>
     </message>
     <message>
         <source>No folio selected</source>
@@ -711,7 +773,10 @@
     </message>
     <message numerus="yes">
         <source>%1 · %2 · %n image(s) — drop image files here to import them.</source>
-        <translation><numerusform>%1 · %2 · %n image — déposez des fichiers image ici pour les importer.</numerusform><numerusform>%1 · %2 · %n images — déposez des fichiers image ici pour les importer.</numerusform></translation>
+        <translation>
+            <numerusform>%1 · %2 · %n image — déposez des fichiers image ici pour les importer.</numerusform>
+            <numerusform>%1 · %2 · %n images — déposez des fichiers image ici pour les importer.</numerusform>
+        </translation>
     </message>
     <message>
         <source>%1 × %2 px, %3, %4</source>
