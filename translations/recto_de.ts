@@ -13,7 +13,7 @@
     </message>
     <message>
         <source>Cannot undo adding folio %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Hinzufügen von Folio %1 kann nicht rückgängig gemacht werden</translation>
     </message>
 </context>
 <context>
@@ -437,7 +437,7 @@
     </message>
     <message>
         <source>Open &amp;Mesh…</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Netz öffnen…</translation>
     </message>
     <message>
         <source>Cannot open mesh %1</source>

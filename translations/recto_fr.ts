@@ -13,7 +13,7 @@
     </message>
     <message>
         <source>Cannot undo adding folio %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Impossible d’annuler l’ajout du folio %1</translation>
     </message>
 </context>
 <context>
@@ -437,7 +437,7 @@
     </message>
     <message>
         <source>Open &amp;Mesh…</source>
-        <translation type="unfinished"></translation>
+        <translation>Ouvrir un &amp;maillage…</translation>
     </message>
     <message>
         <source>Cannot open mesh %1</source>
