@@ -1,8 +1,8 @@
 // recto: the workstation. `recto [BOOK]` opens the main window, with BOOK (a NAME.recto folder)
 // when given.
 #include <QApplication>
-#include <QCommandLineParser>
 
+#include "command_line.h"
 #include "main_window.h"
 #include "recto/core/log.h"
 #include "recto/core/version.h"
@@ -16,18 +16,11 @@ int main(int argc, char** argv) {
   recto::ui::installTranslators(app, recto::ui::storedLanguage());
   recto::log::setStderrEnabled(false);  // the Log dock shows what libraries report
 
-  QCommandLineParser parser;
-  parser.setApplicationDescription(
-      QCoreApplication::translate("main", "Digitise and virtually restore damaged parchment books."));
-  parser.addHelpOption();
-  parser.addVersionOption();
-  parser.addPositionalArgument(QStringLiteral("book"), QCoreApplication::translate("main", "Book folder (NAME.recto) to open."),
-                               QStringLiteral("[BOOK]"));
-  parser.process(app);
+  const QString book = recto::ui::parseCommandLine(app);
 
   recto::ui::MainWindow window;
   if (window.geometry().width() < 400) window.resize(1400, 900);
   window.show();
-  if (!parser.positionalArguments().isEmpty()) window.openBook(parser.positionalArguments().first());
+  if (!book.isEmpty()) window.openBook(book);
   return app.exec();
 }

@@ -91,6 +91,17 @@
     </message>
 </context>
 <context>
+    <name>main</name>
+    <message>
+        <source>Digitise and virtually restore damaged parchment books.</source>
+        <translation>Beschädigte Pergamentbücher digitalisieren und virtuell restaurieren.</translation>
+    </message>
+    <message>
+        <source>Book folder (NAME.recto) to open.</source>
+        <translation>Zu öffnender Buchordner (NAME.recto).</translation>
+    </message>
+</context>
+<context>
     <name>recto::ui::CatalogueDock</name>
     <message>
         <source>Catalogue</source>

@@ -91,6 +91,17 @@
     </message>
 </context>
 <context>
+    <name>main</name>
+    <message>
+        <source>Digitise and virtually restore damaged parchment books.</source>
+        <translation>Numériser et restaurer virtuellement des livres de parchemin endommagés.</translation>
+    </message>
+    <message>
+        <source>Book folder (NAME.recto) to open.</source>
+        <translation>Dossier du livre (NOM.recto) à ouvrir.</translation>
+    </message>
+</context>
+<context>
     <name>recto::ui::CatalogueDock</name>
     <message>
         <source>Catalogue</source>

@@ -4,6 +4,7 @@ find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Concurrent OpenGL OpenGLWidgets
 
 add_library(recto_ui STATIC
   book_session.cpp
+  command_line.cpp
   error_reporter.cpp
   import_controller.cpp
   job_manager.cpp

@@ -33,3 +33,11 @@ if(XVFB_RUN)
   set_tests_properties(recto_mesh_view_xvfb PROPERTIES TIMEOUT 120 LABELS "ui"
     ENVIRONMENT "QT_QPA_PLATFORM=xcb;LIBGL_ALWAYS_SOFTWARE=1")
 endif()
+
+# German and French cover every tr() string of the sources as they are now.
+find_program(RECTO_LUPDATE lupdate PATHS /usr/lib/qt6/bin NO_DEFAULT_PATH)
+if(RECTO_LUPDATE)
+  add_test(NAME recto_translations_complete
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_translations.sh ${RECTO_LUPDATE} ${CMAKE_SOURCE_DIR})
+  set_tests_properties(recto_translations_complete PROPERTIES TIMEOUT 120 LABELS "ui")
+endif()
