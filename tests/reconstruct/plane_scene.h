@@ -42,7 +42,7 @@ inline Camera lookAt(const Eigen::Vector3d& centre, const Eigen::Vector3d& targe
   R.row(2) = z;
   Camera c;
   c.imageId = id;
-  c.imageName = "cam" + std::to_string(id) + ".jpg";
+  c.imageName = "cam" + std::to_string(id) + ".png";
   c.intrinsics = {id, CameraModel::SimplePinhole, w, h, {f, w / 2.0, h / 2.0}};
   c.rotation = Eigen::Quaterniond(R);
   c.translation = -(R * centre);

@@ -11,23 +11,13 @@
 
 #include "recto/core/result.h"
 #include "recto/reconstruct/camera.h"
+#include "recto/reconstruct/camera_sampling.h"
 #include "recto/reconstruct/view_selection.h"
 
 namespace recto::quality {
 
-/// How one camera samples one surface point.
-struct Sampling {
-  double dpi = 0.0;         ///< sqrt(det J), pixels per inch
-  double anisotropy = 0.0;  ///< κ(J) ≥ 1
-  double dpiMajor = 0.0;    ///< σ_max, pixels per inch along the best-sampled direction
-  double dpiMinor = 0.0;    ///< σ_min, across it
-};
-
-/// Sampling of point p (normal n) by `camera`, with the model in `mmPerUnit` millimetres per
-/// model unit. J is the derivative of the camera's projection (distortion included) along an
-/// orthonormal tangent basis, by central differences of 1e-4 of the camera distance.
-Sampling samplingAt(const reconstruct::Camera& camera, const Eigen::Vector3d& p, const Eigen::Vector3d& n,
-                    double mmPerUnit);
+using reconstruct::Sampling;
+using reconstruct::samplingAt;
 
 /// Per-vertex maps: DPI and anisotropy in the most-weighted camera (the view selection's
 /// best), and DPI in the best-resolution camera among those that see the vertex. NaN where no
