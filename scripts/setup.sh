@@ -11,7 +11,7 @@ packages=(
   libopencv-dev libopencv-contrib-dev
   colmap
   libcgal-dev libgmp-dev libmpfr-dev
-  libembree-dev
+  libembree-dev libfreetype-dev
   libopenimageio-dev openimageio-tools
   libeigen3-dev libsuitesparse-dev
   libgphoto2-dev

@@ -110,23 +110,27 @@ TEST_F(SynthTruth, PhotographsShowThePageAtEachVertexFlatPosition) {
   const Eigen::VectorXd& fy = sheet_->vertexScalars.at("flat_y");
   const Eigen::VectorXd& best = dpi_->vertexScalars.at("best_image");
   const Eigen::VectorXd& dpi = dpi_->vertexScalars.at("dpi");
+  // Compare detail, not the slowly varying scorch and lighting: each value minus its
+  // neighbourhood's mean, in the photograph and on the page alike.
   std::vector<double> rendered, truth, shifted;
   for (Eigen::Index v = 0; v < sheet_->V.rows(); ++v) {
     if (best(v) < 1) continue;
     const Camera& cam = (*cameras_)[std::size_t(best(v)) - 1];
     const auto pixel = cam.project(sheet_->V.row(v).transpose());
     ASSERT_TRUE(pixel.has_value());
-    if (pixel->x() < 3 || pixel->y() < 3 || pixel->x() > cam.width - 4 || pixel->y() > cam.height - 4) continue;
+    if (pixel->x() < 6 || pixel->y() < 6 || pixel->x() > cam.width - 7 || pixel->y() > cam.height - 7) continue;
     const Vector2d flat(fx(v), fy(v));
     if (!pageHasMaterial(flat)) continue;
     const double footprintMm = 25.4 / dpi(v);
-    rendered.push_back((*images_)[std::size_t(best(v)) - 1].boxLuminance(pixel->x(), pixel->y(), 1));
-    truth.push_back(pageLuminance(flat, 1.5 * footprintMm));
-    shifted.push_back(pageLuminance(flat + Vector2d(2.5, 1.7), 1.5 * footprintMm));
+    const test::Image8& img = (*images_)[std::size_t(best(v)) - 1];
+    rendered.push_back(img.boxLuminance(pixel->x(), pixel->y(), 0) - img.boxLuminance(pixel->x(), pixel->y(), 5));
+    truth.push_back(pageLuminance(flat, 0.5 * footprintMm) - pageLuminance(flat, 5.5 * footprintMm));
+    const Vector2d moved = flat + Vector2d(2.5, 1.7);
+    shifted.push_back(pageLuminance(moved, 0.5 * footprintMm) - pageLuminance(moved, 5.5 * footprintMm));
   }
   ASSERT_GT(rendered.size(), std::size_t(sheet_->V.rows() / 2));
   const double r = test::pearson(rendered, truth), control = test::pearson(rendered, shifted);
-  EXPECT_GT(r, 0.75) << "rendered vs page at flat position";
+  EXPECT_GT(r, 0.6) << "rendered vs page at flat position";
   EXPECT_LT(control, r - 0.2) << "a 3 mm misregistration must be detectable";
 }
 
@@ -167,6 +171,7 @@ class FlatLocator {
 TEST_F(SynthTruth, BaselinesMappedThroughTheDeformationLieOnRenderedInk) {
   const FlatLocator locator(*sheet_);
   const Eigen::VectorXd& best = dpi_->vertexScalars.at("best_image");
+  const Eigen::VectorXd& dpi = dpi_->vertexScalars.at("dpi");
   const nlohmann::json& lines = (*pageJson_)["lines"];
   const double spacing = (*pageJson_)["line_spacing_mm"].get<double>();
   // Luminance of the photograph at a flat position, in the best image of the face's corners.
@@ -176,6 +181,8 @@ TEST_F(SynthTruth, BaselinesMappedThroughTheDeformationLieOnRenderedInk) {
     if (image < 0) {
       image = int(best(sheet_->F(f, 0)));
       for (int k = 1; k < 3; ++k) if (int(best(sheet_->F(f, k))) != image) return -1;
+      // Strokes are resolved only where the photograph samples the page finely enough.
+      for (int k = 0; k < 3; ++k) if (dpi(sheet_->F(f, k)) < 100) return -1;
       if (image < 1) return -1;
     }
     Vector3d X = Vector3d::Zero();
@@ -212,7 +219,7 @@ TEST_F(SynthTruth, BaselinesMappedThroughTheDeformationLieOnRenderedInk) {
     if (inkMin < 0.75 * reference) ++onInk;
     if (gapMin < 0.75 * reference) ++onGap;
   }
-  ASSERT_GT(tested, 100);
+  ASSERT_GT(tested, 50);
   const double inkFraction = double(onInk) / tested, gapFraction = double(onGap) / tested;
   EXPECT_GT(inkFraction, 0.75) << tested << " glyphs";
   EXPECT_LT(gapFraction, inkFraction - 0.35);

@@ -1,0 +1,18 @@
+# bench_param: recto_param's solvers against CGAL's LSCM and ARAP parameterizers on the same
+# crumpled sheets (see README.md). Built with the tests, run by hand.
+if(RECTO_BUILD_TESTS)
+  add_executable(bench_param param_bench.cpp)
+  target_include_directories(bench_param PRIVATE ${PROJECT_SOURCE_DIR}/tests/param)
+  target_link_libraries(bench_param PRIVATE recto::param)
+  recto_target_defaults(bench_param)
+  find_package(CGAL QUIET)
+  if(CGAL_FOUND)
+    include(CGAL_Eigen3_support)  # defines CGAL::Eigen3_support (CGAL 5.x)
+  endif()
+  if(CGAL_FOUND AND TARGET CGAL::Eigen3_support)
+    target_link_libraries(bench_param PRIVATE CGAL::CGAL CGAL::Eigen3_support)
+    target_compile_definitions(bench_param PRIVATE RECTO_BENCH_HAS_CGAL)
+  else()
+    message(STATUS "bench_param: CGAL with Eigen support not found; CGAL columns disabled")
+  endif()
+endif()

@@ -1,0 +1,60 @@
+#pragma once
+/// Smooth tangent direction fields on faces interpolating direction constraints on some faces:
+/// the constrained smoothest field of Knöppel, Crane, Pinkall, Schröder 2013 ("Globally optimal
+/// direction fields") in the complex representation, with the discrete Levi-Civita connection
+/// between neighbouring faces (rotation carrying the shared edge of one face's frame onto the
+/// other's). The text orientation field γ of DESIGN.md's restoration is one such field.
+#include <memory>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "recto/core/job_context.h"
+#include "recto/core/result.h"
+#include "recto/param/solve_report.h"
+
+namespace recto::param {
+
+/// Options of DirectionFieldSolver and directionField.
+struct DirectionFieldOptions {
+  /// Rotational symmetry n: 1 for directions (text flows left to right), 2 for lines
+  /// (a direction and its opposite are the same), 4 for crosses.
+  int symmetry = 1;
+  [[nodiscard]] Status Check() const;
+};
+
+/// The field and solve statistics.
+struct DirectionFieldResult {
+  Eigen::MatrixX3d directions;  ///< #F×3 unit tangent vectors in V's frame (one representative for n > 1)
+  Eigen::VectorXd magnitude;    ///< #F |z| of the smoothest complex field before normalising (≈0 near singularities)
+  SolveReport report;
+};
+
+/// Factorize once per mesh and constrained-face set, solve for any constrained directions.
+class DirectionFieldSolver {
+ public:
+  explicit DirectionFieldSolver(DirectionFieldOptions options = {});
+  ~DirectionFieldSolver();
+  DirectionFieldSolver(DirectionFieldSolver&&) noexcept;
+  DirectionFieldSolver& operator=(DirectionFieldSolver&&) noexcept;
+
+  /// V #V×3, F #F×3 (manifold edges), constrainedFaces distinct face indices (at least one per
+  /// connected piece). BadInput for degenerate faces, non-manifold edges, bad indices, or a
+  /// piece without constraint.
+  Status analyze(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, const std::vector<int>& constrainedFaces);
+  /// directions: #constrained×3 vectors (projected onto their face's plane; need not be unit).
+  Result<DirectionFieldResult> solve(const Eigen::MatrixX3d& directions) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// One-shot analyze + solve.
+Result<DirectionFieldResult> directionField(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F,
+                                            const std::vector<int>& constrainedFaces,
+                                            const Eigen::MatrixX3d& directions,
+                                            const DirectionFieldOptions& options = {},
+                                            const JobContext& context = JobContext::none());
+
+}  // namespace recto::param

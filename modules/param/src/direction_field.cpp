@@ -1,0 +1,173 @@
+#include "recto/param/direction_field.h"
+
+#include <chrono>
+#include <cmath>
+#include <complex>
+#include <string>
+
+#include "mesh_checks.h"
+#include "recto/mesh/topology.h"
+#include "recto/param/triangle_frames.h"
+#include "sparse_cholesky.h"
+
+namespace recto::param {
+
+Status DirectionFieldOptions::Check() const {
+  if (symmetry < 1 || symmetry > 6) return Error{ErrorCode::BadInput, "direction field symmetry must be 1..6"};
+  return {};
+}
+
+struct DirectionFieldSolver::Impl {
+  DirectionFieldOptions options;
+  TriangleFrames frames;
+  std::vector<int> constrained;
+  std::vector<int> index;  // face → free index, or -(constrained index) − 1
+  int freeCount = 0;
+  detail::SpMat A;         // 2·free square (real form of the Hermitian energy), lower triangle
+  detail::SpMat B;         // 2·free × 2·constrained coupling
+  detail::SparseCholesky chol;
+};
+
+DirectionFieldSolver::DirectionFieldSolver(DirectionFieldOptions options) : impl_(std::make_unique<Impl>()) {
+  impl_->options = options;
+}
+DirectionFieldSolver::~DirectionFieldSolver() = default;
+DirectionFieldSolver::DirectionFieldSolver(DirectionFieldSolver&&) noexcept = default;
+DirectionFieldSolver& DirectionFieldSolver::operator=(DirectionFieldSolver&&) noexcept = default;
+
+Status DirectionFieldSolver::analyze(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F,
+                                     const std::vector<int>& constrainedFaces) {
+  Impl& m = *impl_;
+  if (auto s = m.options.Check(); !s) return s;
+  if (auto s = detail::validateForParam(V, F, detail::TopologyRequirement::ManifoldEdges); !s) return s;
+  if (constrainedFaces.empty()) return Error{ErrorCode::BadInput, "a direction field needs at least one constrained face"};
+  const int nf = int(F.rows());
+  m.frames = triangleFrames(V, F);
+  m.constrained = constrainedFaces;
+  m.index.assign(std::size_t(nf), 0);
+  for (std::size_t i = 0; i < constrainedFaces.size(); ++i) {
+    const int f = constrainedFaces[i];
+    if (f < 0 || f >= nf) return Error{ErrorCode::BadInput, "constrained face " + std::to_string(f) + " is out of range"};
+    if (m.index[std::size_t(f)] < 0) return Error{ErrorCode::BadInput, "face " + std::to_string(f) + " is constrained twice"};
+    m.index[std::size_t(f)] = -int(i) - 1;
+  }
+  m.freeCount = 0;
+  for (int f = 0; f < nf; ++f) {
+    if (m.index[std::size_t(f)] >= 0) m.index[std::size_t(f)] = m.freeCount++;
+  }
+  const mesh::EdgeTopology topo = mesh::edgeTopology(F, int(V.rows()));
+  std::vector<Eigen::Triplet<double, int>> ta, tb;
+  ta.reserve(std::size_t(topo.edges.rows()) * 8);
+  const int n = m.options.symmetry;
+  for (Eigen::Index e = 0; e < topo.edges.rows(); ++e) {
+    const int f = topo.edgeFaces(e, 0), g = topo.edgeFaces(e, 1);
+    if (g < 0) continue;
+    const Eigen::Vector3d edge = V.row(topo.edges(e, 1)) - V.row(topo.edges(e, 0));
+    std::complex<double> ef(edge.dot(m.frames.e1.row(f)), edge.dot(m.frames.e2.row(f)));
+    std::complex<double> eg(edge.dot(m.frames.e1.row(g)), edge.dot(m.frames.e2.row(g)));
+    ef /= std::abs(ef);
+    eg /= std::abs(eg);
+    // z_g = r z_f carries a vector of f's frame to g's keeping its angle with the shared edge.
+    const std::complex<double> r = std::pow(eg * std::conj(ef), n);
+    const double w = edge.squaredNorm() / (m.frames.area(f) + m.frames.area(g));
+    const int i = m.index[std::size_t(f)], j = m.index[std::size_t(g)];
+    // Real 2×2 blocks: diag w·I, (g,f) −w·R(r), (f,g) −w·R(r)ᵀ.
+    const double c = r.real(), s = r.imag();
+    const double R[2][2] = {{c, -s}, {s, c}};
+    auto diag = [&](int k) {
+      ta.emplace_back(2 * k, 2 * k, w);
+      ta.emplace_back(2 * k + 1, 2 * k + 1, w);
+    };
+    if (i >= 0) diag(i);
+    if (j >= 0) diag(j);
+    for (int a = 0; a < 2; ++a) {
+      for (int b = 0; b < 2; ++b) {
+        const double gf = -w * R[a][b];  // row g·a, column f·b
+        if (i >= 0 && j >= 0) {
+          const int row = 2 * j + a, col = 2 * i + b;
+          if (row >= col) ta.emplace_back(row, col, gf); else ta.emplace_back(col, row, gf);
+        } else if (j >= 0) {
+          tb.emplace_back(2 * j + a, 2 * (-i - 1) + b, gf);
+        } else if (i >= 0) {
+          tb.emplace_back(2 * i + b, 2 * (-j - 1) + a, gf);
+        }
+      }
+    }
+  }
+  for (int k = 0; k < 2 * m.freeCount; ++k) ta.emplace_back(k, k, 0.0);
+  m.A.resize(2 * m.freeCount, 2 * m.freeCount);
+  m.A.setFromTriplets(ta.begin(), ta.end());
+  m.A.makeCompressed();
+  m.B.resize(2 * m.freeCount, 2 * Eigen::Index(constrainedFaces.size()));
+  m.B.setFromTriplets(tb.begin(), tb.end());
+  if (m.freeCount > 0) {
+    if (auto s = m.chol.compute(m.A); !s) {
+      return Error{ErrorCode::BadInput, "the direction field is undetermined: some connected piece of the mesh has "
+                                        "no constrained face"};
+    }
+  }
+  return {};
+}
+
+Result<DirectionFieldResult> DirectionFieldSolver::solve(const Eigen::MatrixX3d& directions) const {
+  const Impl& m = *impl_;
+  RECTO_CHECK(!m.index.empty(), "DirectionFieldSolver::solve before analyze");
+  if (directions.rows() != Eigen::Index(m.constrained.size())) {
+    return Error{ErrorCode::BadInput, "one direction per constrained face is needed"};
+  }
+  const auto start = std::chrono::steady_clock::now();
+  const int n = m.options.symmetry;
+  Eigen::VectorXd c(2 * Eigen::Index(m.constrained.size()));
+  for (std::size_t i = 0; i < m.constrained.size(); ++i) {
+    const int f = m.constrained[i];
+    const Eigen::Vector3d d = directions.row(Eigen::Index(i));
+    std::complex<double> z(d.dot(m.frames.e1.row(f)), d.dot(m.frames.e2.row(f)));
+    if (!std::isfinite(z.real()) || !std::isfinite(z.imag()) || std::abs(z) <= 1e-12 * std::max(d.norm(), 1e-300)) {
+      return Error{ErrorCode::BadInput, "the direction on face " + std::to_string(f) +
+                                            " is not finite or not tangent to the face"};
+    }
+    z = std::pow(z / std::abs(z), n);
+    c(2 * Eigen::Index(i)) = z.real();
+    c(2 * Eigen::Index(i) + 1) = z.imag();
+  }
+  Eigen::VectorXd x;
+  DirectionFieldResult r;
+  if (m.freeCount > 0) {
+    const Eigen::VectorXd rhs = -(m.B * c);
+    x = m.chol.solve(rhs);
+    const double bn = rhs.norm();
+    const Eigen::VectorXd res = m.A.selfadjointView<Eigen::Lower>() * x - rhs;
+    r.report.residual = bn > 0 ? res.norm() / bn : res.norm();
+  }
+  const int nf = int(m.index.size());
+  r.directions.resize(nf, 3);
+  r.magnitude.resize(nf);
+  for (int f = 0; f < nf; ++f) {
+    const int i = m.index[std::size_t(f)];
+    const std::complex<double> z = i >= 0 ? std::complex<double>(x(2 * i), x(2 * i + 1))
+                                          : std::complex<double>(c(2 * (-i - 1)), c(2 * (-i - 1) + 1));
+    r.magnitude(f) = std::abs(z);
+    const double angle = std::arg(z) / n;
+    r.directions.row(f) = std::cos(angle) * m.frames.e1.row(f) + std::sin(angle) * m.frames.e2.row(f);
+  }
+  r.report.iterations = 1;
+  r.report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r;
+}
+
+Result<DirectionFieldResult> directionField(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F,
+                                            const std::vector<int>& constrainedFaces,
+                                            const Eigen::MatrixX3d& directions, const DirectionFieldOptions& options,
+                                            const JobContext& context) {
+  const auto start = std::chrono::steady_clock::now();
+  context.progress(0.0, "direction field");
+  DirectionFieldSolver solver(options);
+  if (auto s = solver.analyze(V, F, constrainedFaces); !s) return s.error();
+  if (context.stopRequested()) return Error{ErrorCode::Cancelled, "direction field cancelled"};
+  auto r = solver.solve(directions);
+  if (r) r.value().report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  context.progress(1.0, "direction field");
+  return r;
+}
+
+}  // namespace recto::param

@@ -1,0 +1,216 @@
+#include "flat_system.h"
+
+#include <algorithm>
+#include <string>
+
+#include "mesh_checks.h"
+
+namespace recto::param::detail {
+
+void ReducedAssembler::build(const Eigen::MatrixX3i& F, int axes, const std::array<const ConstraintElimination*, 2>& elim) {
+  axes_ = axes;
+  elim_ = elim;
+  nv_ = elim[0]->variables();
+  size_ = 0;
+  for (int a = 0; a < axes; ++a) {
+    offset_[std::size_t(a)] = size_;
+    size_ += elim[std::size_t(a)]->freeCount();
+  }
+  const int local = 3 * axes;
+  struct Contribution {
+    int row, col, local;
+    double coef;
+  };
+  std::vector<Contribution> contributions;
+  contributions.reserve(std::size_t(F.rows()) * std::size_t(local * local));
+  triStart_.assign(std::size_t(F.rows()) + 1, 0);
+  for (Eigen::Index t = 0; t < F.rows(); ++t) {
+    for (int q = 0; q < local; ++q) {
+      const auto& rowsQ = elim[std::size_t(q / 3)]->basisRows()[std::size_t(F(t, q % 3))];
+      const int offQ = offset_[std::size_t(q / 3)];
+      for (int p = 0; p < local; ++p) {
+        const auto& rowsP = elim[std::size_t(p / 3)]->basisRows()[std::size_t(F(t, p % 3))];
+        const int offP = offset_[std::size_t(p / 3)];
+        for (const auto& [fi, ci] : rowsP) {
+          for (const auto& [fj, cj] : rowsQ) {
+            const int i = offP + fi, j = offQ + fj;
+            if (i >= j) contributions.push_back({i, j, p + q * local, ci * cj});
+          }
+        }
+      }
+    }
+    triStart_[std::size_t(t) + 1] = int(contributions.size());
+  }
+  std::vector<Eigen::Triplet<double, int>> trip;
+  trip.reserve(contributions.size() + std::size_t(size_));
+  for (const auto& c : contributions) trip.emplace_back(c.row, c.col, 1.0);
+  for (int i = 0; i < size_; ++i) trip.emplace_back(i, i, 1.0);
+  pattern_.resize(size_, size_);
+  pattern_.setFromTriplets(trip.begin(), trip.end());
+  pattern_.makeCompressed();
+  target_.resize(contributions.size());
+  coef_.resize(contributions.size());
+  local_.resize(contributions.size());
+  const int* outer = pattern_.outerIndexPtr();
+  const int* inner = pattern_.innerIndexPtr();
+  for (std::size_t k = 0; k < contributions.size(); ++k) {
+    const auto& c = contributions[k];
+    const int* begin = inner + outer[c.col];
+    const int* end = inner + outer[c.col + 1];
+    target_[k] = int(std::lower_bound(begin, end, c.row) - inner);
+    coef_[k] = c.coef;
+    local_[k] = c.local;
+  }
+}
+
+void ReducedAssembler::assemble(const std::vector<double>& blocks, SpMat& out) const {
+  if (out.nonZeros() != pattern_.nonZeros() || out.rows() != pattern_.rows()) out = pattern_;
+  double* values = out.valuePtr();
+  std::fill(values, values + out.nonZeros(), 0.0);
+  const int local2 = 9 * axes_ * axes_;
+  for (std::size_t t = 0; t + 1 < triStart_.size(); ++t) {
+    const double* block = blocks.data() + t * std::size_t(local2);
+    for (int k = triStart_[t]; k < triStart_[t + 1]; ++k) {
+      values[target_[std::size_t(k)]] += coef_[std::size_t(k)] * block[local_[std::size_t(k)]];
+    }
+  }
+}
+
+Eigen::VectorXd ReducedAssembler::reduce(const Eigen::VectorXd& g) const {
+  Eigen::VectorXd r = Eigen::VectorXd::Zero(size_);
+  for (int a = 0; a < axes_; ++a) {
+    const auto& rows = elim_[std::size_t(a)]->basisRows();
+    for (int v = 0; v < nv_; ++v) {
+      const double gv = g(a * nv_ + v);
+      for (const auto& [fi, c] : rows[std::size_t(v)]) r(offset_[std::size_t(a)] + fi) += c * gv;
+    }
+  }
+  return r;
+}
+
+Eigen::VectorXd ReducedAssembler::expandDirection(const Eigen::VectorXd& y) const {
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(axes_ * nv_);
+  for (int a = 0; a < axes_; ++a) {
+    const auto& rows = elim_[std::size_t(a)]->basisRows();
+    for (int v = 0; v < nv_; ++v) {
+      double s = 0;
+      for (const auto& [fi, c] : rows[std::size_t(v)]) s += c * y(offset_[std::size_t(a)] + fi);
+      x(a * nv_ + v) = s;
+    }
+  }
+  return x;
+}
+
+Status FlatSystem::setMesh(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F) {
+  if (auto s = validateForParam(V, F, TopologyRequirement::Disc); !s) return s;
+  nv_ = int(V.rows());
+  F_ = F;
+  frames_ = triangleFrames(V, F);
+  laplacianBlocks_.assign(std::size_t(F.rows()) * 9, 0.0);
+  std::vector<Eigen::Triplet<double, int>> trip;
+  trip.reserve(std::size_t(F.rows()) * 9 + std::size_t(nv_));
+  for (Eigen::Index t = 0; t < F.rows(); ++t) {
+    for (int q = 0; q < 3; ++q) {
+      for (int p = 0; p < 3; ++p) {
+        const double v = frames_.area(t) * (frames_.gradient(t, p) * frames_.gradient(t, q) +
+                                            frames_.gradient(t, 3 + p) * frames_.gradient(t, 3 + q));
+        laplacianBlocks_[std::size_t(t) * 9 + std::size_t(p + 3 * q)] = v;
+        trip.emplace_back(F(t, p), F(t, q), v);
+      }
+    }
+  }
+  L_.resize(nv_, nv_);
+  L_.setFromTriplets(trip.begin(), trip.end());
+  L_.makeCompressed();
+  return {};
+}
+
+Status FlatSystem::setConstraints(const FlatConstraints& constraints) {
+  RECTO_CHECK(nv_ > 0, "FlatSystem::setConstraints before setMesh");
+  gaugeVertex_ = F_(0, 0);
+  if (!constraints.pinned.empty()) gaugeVertex_ = -1;
+  for (int a = 0; a < 2; ++a) {
+    std::vector<SparseRow> rows;
+    std::vector<double> rhs;
+    if (auto s = constraintRows(constraints, F_, FlatAxis(a), rows, rhs); !s) return s;
+    gaugeRow_[std::size_t(a)] = -1;
+    if (gaugeVertex_ >= 0) {
+      // Nothing pins the translation: hold one vertex so the system is definite.
+      gaugeRow_[std::size_t(a)] = int(rows.size());
+      rows.push_back({{{gaugeVertex_, 1.0}}});
+    }
+    elim_[std::size_t(a)].build(nv_, rows);
+    d_[std::size_t(a)] = Eigen::VectorXd::Zero(Eigen::Index(rows.size()));
+    assembler_[std::size_t(a)].build(F_, 1, {&elim_[std::size_t(a)], nullptr});
+    assembler_[std::size_t(a)].assemble(laplacianBlocks_, reduced_[std::size_t(a)]);
+    if (elim_[std::size_t(a)].freeCount() == 0) continue;
+    if (auto s = chol_[std::size_t(a)].compute(reduced_[std::size_t(a)]); !s) {
+      return Error{ErrorCode::BadInput, "the constrained Poisson system is singular"};
+    }
+  }
+  return setValues(constraints, {});
+}
+
+Status FlatSystem::setValues(const FlatConstraints& constraints, const Eigen::MatrixX2d& gaugeUv, double tolerance) {
+  for (int a = 0; a < 2; ++a) {
+    std::vector<SparseRow> rows;
+    std::vector<double> rhs;
+    if (auto s = constraintRows(constraints, F_, FlatAxis(a), rows, rhs); !s) return s;
+    if (gaugeRow_[std::size_t(a)] >= 0) rhs.push_back(gaugeUv.rows() == nv_ ? gaugeUv(gaugeVertex_, a) : 0.0);
+    RECTO_CHECK(Eigen::Index(rhs.size()) == d_[std::size_t(a)].size(), "constraint structure changed in setValues");
+    d_[std::size_t(a)] = Eigen::Map<const Eigen::VectorXd>(rhs.data(), Eigen::Index(rhs.size()));
+    if (auto s = elim_[std::size_t(a)].consistent(d_[std::size_t(a)], tolerance); !s) return s;
+  }
+  return {};
+}
+
+Eigen::VectorXd FlatSystem::linearTerm(const std::vector<Eigen::Matrix2d>& targets, int axis) const {
+  Eigen::VectorXd b = Eigen::VectorXd::Zero(nv_);
+  for (Eigen::Index t = 0; t < F_.rows(); ++t) {
+    const Eigen::Matrix2d& T = targets[std::size_t(t)];
+    for (int k = 0; k < 3; ++k) {
+      b(F_(t, k)) += frames_.area(t) * (frames_.gradient(t, k) * T(axis, 0) + frames_.gradient(t, 3 + k) * T(axis, 1));
+    }
+  }
+  return b;
+}
+
+Eigen::VectorXd FlatSystem::applyLaplacian(const Eigen::VectorXd& x) const { return L_ * x; }
+
+Eigen::MatrixX2d FlatSystem::solveLinear(const std::vector<Eigen::Matrix2d>& targets, double* residual) const {
+  Eigen::MatrixX2d uv(nv_, 2);
+  double res = 0;
+  for (int a = 0; a < 2; ++a) {
+    const auto& e = elim_[std::size_t(a)];
+    const Eigen::VectorXd p = e.particular(d_[std::size_t(a)]);
+    if (e.freeCount() == 0) {
+      uv.col(a) = p;
+      continue;
+    }
+    const Eigen::VectorXd rhs = assembler_[std::size_t(a)].reduce(linearTerm(targets, a) - L_ * p);
+    const Eigen::VectorXd y = chol_[std::size_t(a)].solve(rhs);
+    const Eigen::VectorXd r = reduced_[std::size_t(a)].selfadjointView<Eigen::Lower>() * y - rhs;
+    res = std::max(res, rhs.norm() > 0 ? r.norm() / rhs.norm() : r.norm());
+    uv.col(a) = e.expand(y, d_[std::size_t(a)]);
+  }
+  if (residual != nullptr) *residual = res;
+  return uv;
+}
+
+double FlatSystem::dataEnergy(const Eigen::MatrixX2d& uv, const std::vector<Eigen::Matrix2d>& targets) const {
+  const std::vector<Eigen::Matrix2d> J = mapJacobians(frames_, F_, uv);
+  double e = 0;
+  for (Eigen::Index t = 0; t < F_.rows(); ++t) e += frames_.area(t) * (J[std::size_t(t)] - targets[std::size_t(t)]).squaredNorm();
+  return e;
+}
+
+Eigen::MatrixX2d FlatSystem::project(const Eigen::MatrixX2d& uv) const {
+  Eigen::MatrixX2d out(nv_, 2);
+  for (int a = 0; a < 2; ++a) {
+    const auto& e = elim_[std::size_t(a)];
+    out.col(a) = e.expand(e.restrictToFree(uv.col(a)), d_[std::size_t(a)]);
+  }
+  return out;
+}
+
+}  // namespace recto::param::detail

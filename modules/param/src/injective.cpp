@@ -1,0 +1,417 @@
+#include <Eigen/Dense>
+
+#include "recto/param/injective.h"
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <string>
+
+#include "flat_system.h"
+#include "recto/mesh/topology.h"
+#include "recto/param/poisson.h"
+#include "recto/param/triangle_frames.h"
+
+namespace recto::param {
+
+namespace detail {
+Status checkTargets(const std::vector<Eigen::Matrix2d>& targets, Eigen::Index faces);
+double constraintResidual(const FlatSystem& system, const Eigen::MatrixX2d& uv);
+}  // namespace detail
+
+Status InjectiveOptions::Check() const {
+  if (!(barrierThreshold > 0 && barrierThreshold < 1)) return Error{ErrorCode::BadInput, "barrierThreshold must be in (0, 1)"};
+  if (!(barrierWeight > 0)) return Error{ErrorCode::BadInput, "barrierWeight must be positive"};
+  if (maxIterations < 1 || maxSubsteps < 1 || newtonPerSubstep < 0) {
+    return Error{ErrorCode::BadInput, "iteration limits must be positive"};
+  }
+  if (!(tolerance > 0) || !(minDeterminant > 0)) return Error{ErrorCode::BadInput, "tolerances must be positive"};
+  return {};
+}
+
+Result<Eigen::MatrixX2d> tutteEmbedding(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, double radius) {
+  const int nv = int(V.rows());
+  const auto loops = mesh::boundaryLoops(F, nv);
+  if (loops.size() != 1) return Error{ErrorCode::BadInput, "a Tutte embedding needs a disc (one boundary loop)"};
+  const auto& loop = loops.front();
+  Eigen::MatrixX2d uv = Eigen::MatrixX2d::Zero(nv, 2);
+  std::vector<int> index(std::size_t(nv), -1);
+  double total = 0;
+  std::vector<double> arc(loop.size(), 0.0);
+  for (std::size_t i = 0; i < loop.size(); ++i) {
+    arc[i] = total;
+    total += (V.row(loop[(i + 1) % loop.size()]) - V.row(loop[i])).norm();
+  }
+  std::vector<char> onBoundary(std::size_t(nv), 0);
+  for (std::size_t i = 0; i < loop.size(); ++i) {
+    const double angle = 2 * std::numbers::pi * arc[i] / total;
+    uv.row(loop[i]) << radius * std::cos(angle), radius * std::sin(angle);
+    onBoundary[std::size_t(loop[i])] = 1;
+  }
+  std::vector<char> used(std::size_t(nv), 0);
+  for (Eigen::Index i = 0; i < F.size(); ++i) used[std::size_t(F.data()[i])] = 1;
+  int n = 0;
+  for (int v = 0; v < nv; ++v) {
+    if (!onBoundary[std::size_t(v)] && used[std::size_t(v)]) index[std::size_t(v)] = n++;
+  }
+  if (n == 0) return uv;
+  const mesh::EdgeTopology topo = mesh::edgeTopology(F, nv);
+  std::vector<Eigen::Triplet<double, int>> trip;
+  Eigen::MatrixX2d rhs = Eigen::MatrixX2d::Zero(n, 2);
+  for (Eigen::Index e = 0; e < topo.edges.rows(); ++e) {
+    const int a = topo.edges(e, 0), b = topo.edges(e, 1);
+    const int ia = index[std::size_t(a)], ib = index[std::size_t(b)];
+    if (ia >= 0) trip.emplace_back(ia, ia, 1.0);
+    if (ib >= 0) trip.emplace_back(ib, ib, 1.0);
+    if (ia >= 0 && ib >= 0) {
+      trip.emplace_back(std::max(ia, ib), std::min(ia, ib), -1.0);
+    } else if (ia >= 0) {
+      rhs.row(ia) += uv.row(b);
+    } else if (ib >= 0) {
+      rhs.row(ib) += uv.row(a);
+    }
+  }
+  detail::SpMat L(n, n);
+  L.setFromTriplets(trip.begin(), trip.end());
+  L.makeCompressed();
+  detail::SparseCholesky chol;
+  if (auto s = chol.compute(L); !s) return Error{ErrorCode::BadInput, "the Tutte system is singular"};
+  const Eigen::MatrixXd x = chol.solve(Eigen::MatrixXd(rhs));
+  for (int v = 0; v < nv; ++v) {
+    if (index[std::size_t(v)] >= 0) uv.row(v) = x.row(index[std::size_t(v)]);
+  }
+  return uv;
+}
+
+namespace {
+
+using Vec4 = Eigen::Matrix<double, 4, 1>;
+using Mat4 = Eigen::Matrix<double, 4, 4>;
+using Mat46 = Eigen::Matrix<double, 4, 6>;
+using Mat6 = Eigen::Matrix<double, 6, 6>;
+
+// Schüller et al.'s C² barrier on x = det/(threshold·s) ∈ (0, 1): φ = 1/g − 1, g = x³ − 3x² + 3x.
+struct Barrier {
+  double phi, d1, d2;
+};
+Barrier barrier(double x) {
+  if (x >= 1) return {0, 0, 0};
+  const double g = x * x * x - 3 * x * x + 3 * x, g1 = 3 * (x - 1) * (x - 1), g2 = 6 * (x - 1);
+  return {1 / g - 1, -g1 / (g * g), (2 * g1 * g1 - g * g2) / (g * g * g)};
+}
+
+// Smallest α > 0 with det(J + αK) = 0, or +∞.
+double maxStep(const Eigen::Matrix2d& J, const Eigen::Matrix2d& K) {
+  const double c = J.determinant();
+  const double b = J(0, 0) * K(1, 1) + K(0, 0) * J(1, 1) - J(0, 1) * K(1, 0) - K(0, 1) * J(1, 0);
+  const double a = K.determinant();
+  const double inf = std::numeric_limits<double>::infinity();
+  const double scale = std::abs(a) + std::abs(b) + std::abs(c);
+  if (std::abs(a) <= 1e-14 * scale) return b < 0 ? -c / b : inf;
+  const double disc = b * b - 4 * a * c;
+  if (disc < 0) return inf;
+  const double q = -0.5 * (b + std::copysign(std::sqrt(disc), b));
+  double best = inf;
+  for (double r : {q / a, q != 0 ? c / q : inf}) {
+    if (r > 0 && r < best) best = r;
+  }
+  return best;
+}
+
+}  // namespace
+
+struct InjectiveSolver::Impl {
+  InjectiveOptions options;
+  detail::FlatSystem system;
+  Eigen::MatrixX3d V;
+  FlatConstraints constraints;
+  detail::ReducedAssembler assembler;
+  detail::SparseCholesky chol;
+  detail::SpMat H;
+  bool ready = false;
+  // Per solve.
+  std::vector<Eigen::Matrix2d> T;
+  std::vector<double> s;  // barrier scale per triangle
+  double detReference = 1;
+  std::vector<double> blocks;
+
+  int nv() const { return system.vertexCount(); }
+  const Eigen::MatrixX3i& F() const { return system.faces(); }
+
+  Eigen::Matrix2d jacobian(const Eigen::MatrixX2d& uv, Eigen::Index t) const {
+    const auto& g = system.frames().gradient;
+    Eigen::Matrix2d J = Eigen::Matrix2d::Zero();
+    for (int k = 0; k < 3; ++k) {
+      const int v = F()(t, k);
+      J(0, 0) += uv(v, 0) * g(t, k);
+      J(0, 1) += uv(v, 0) * g(t, 3 + k);
+      J(1, 0) += uv(v, 1) * g(t, k);
+      J(1, 1) += uv(v, 1) * g(t, 3 + k);
+    }
+    return J;
+  }
+
+  double energy(const Eigen::MatrixX2d& uv, double* data = nullptr) const {
+    double e = 0, ed = 0;
+    const auto& area = system.frames().area;
+    for (Eigen::Index t = 0; t < F().rows(); ++t) {
+      const Eigen::Matrix2d J = jacobian(uv, t);
+      const double det = J.determinant();
+      if (!(det > 0)) return std::numeric_limits<double>::infinity();
+      const double dt = area(t) * (J - T[std::size_t(t)]).squaredNorm();
+      ed += dt;
+      const double st = s[std::size_t(t)];
+      e += dt + area(t) * options.barrierWeight * st * barrier(det / (options.barrierThreshold * st)).phi;
+    }
+    if (data != nullptr) *data = ed;
+    return e;
+  }
+
+  double maxStepAlong(const Eigen::MatrixX2d& uv, const Eigen::MatrixX2d& dir) const {
+    double best = std::numeric_limits<double>::infinity();
+    for (Eigen::Index t = 0; t < F().rows(); ++t) best = std::min(best, maxStep(jacobian(uv, t), jacobian(dir, t)));
+    return best;
+  }
+
+  Status rebuildAssembler() {
+    assembler.build(F(), 2, {&system.elimination(0), &system.elimination(1)});
+    return {};
+  }
+
+  void prepareTargets(const std::vector<Eigen::Matrix2d>& targets) {
+    T = targets;
+    s.resize(T.size());
+    std::vector<double> dets(T.size());
+    for (std::size_t t = 0; t < T.size(); ++t) dets[t] = std::abs(T[t].determinant());
+    std::vector<double> sorted = dets;
+    std::nth_element(sorted.begin(), sorted.begin() + std::ptrdiff_t(sorted.size() / 2), sorted.end());
+    const double median = sorted.empty() ? 1.0 : sorted[sorted.size() / 2];
+    detReference = median > 0 ? median : 1.0;
+    for (std::size_t t = 0; t < T.size(); ++t) s[t] = std::max(dets[t], 0.01 * detReference);
+  }
+
+  // One projected-Newton step with the flip-preventing line search. Returns the relative
+  // decrement (0 when converged without a factorization) or an error.
+  Result<double> newtonStep(Eigen::MatrixX2d& uv, double gradientScale) {
+    const auto& fr = system.frames();
+    const int n = nv();
+    const Eigen::Index nf = F().rows();
+    blocks.assign(std::size_t(nf) * 36, 0.0);
+    Eigen::VectorXd g = Eigen::VectorXd::Zero(2 * n);
+    const double mu = options.barrierWeight, tau = options.barrierThreshold;
+    for (Eigen::Index t = 0; t < nf; ++t) {
+      const Eigen::Matrix2d J = jacobian(uv, t);
+      const double A = fr.area(t), st = s[std::size_t(t)];
+      Vec4 gJ;
+      gJ << J(0, 0) - T[std::size_t(t)](0, 0), J(0, 1) - T[std::size_t(t)](0, 1), J(1, 0) - T[std::size_t(t)](1, 0),
+          J(1, 1) - T[std::size_t(t)](1, 1);
+      gJ *= 2 * A;
+      Mat4 HJ = 2 * A * Mat4::Identity();
+      const double det = J.determinant();
+      const Barrier b = barrier(det / (tau * st));
+      if (b.d1 != 0 || b.d2 != 0) {
+        Vec4 cof;
+        cof << J(1, 1), -J(1, 0), -J(0, 1), J(0, 0);
+        Mat4 Hdet = Mat4::Zero();
+        Hdet(0, 3) = Hdet(3, 0) = 1;
+        Hdet(1, 2) = Hdet(2, 1) = -1;
+        gJ += A * mu * b.d1 / tau * cof;
+        HJ += A * mu * (b.d2 / (tau * tau * st) * cof * cof.transpose() + b.d1 / tau * Hdet);
+        Eigen::SelfAdjointEigenSolver<Mat4> eig(HJ);
+        const Vec4 lambda = eig.eigenvalues().cwiseMax(1e-12 * A);
+        HJ = eig.eigenvectors() * lambda.asDiagonal() * eig.eigenvectors().transpose();
+      }
+      Mat46 D = Mat46::Zero();
+      for (int k = 0; k < 3; ++k) {
+        D(0, k) = fr.gradient(t, k);
+        D(1, k) = fr.gradient(t, 3 + k);
+        D(2, 3 + k) = fr.gradient(t, k);
+        D(3, 3 + k) = fr.gradient(t, 3 + k);
+      }
+      const Mat6 Hl = D.transpose() * HJ * D;
+      const Eigen::Matrix<double, 6, 1> gl = D.transpose() * gJ;
+      std::copy(Hl.data(), Hl.data() + 36, blocks.begin() + std::ptrdiff_t(t) * 36);
+      for (int p = 0; p < 6; ++p) g((p / 3) * n + F()(t, p % 3)) += gl(p);
+    }
+    const Eigen::VectorXd gr = assembler.reduce(g);
+    if (gr.size() == 0 || gr.lpNorm<Eigen::Infinity>() <= 1e-11 * gradientScale) return 0.0;
+    assembler.assemble(blocks, H);
+    if (auto st = chol.compute(H); !st) return Error{ErrorCode::Internal, "the Newton system is not positive definite"};
+    const Eigen::VectorXd dy = -chol.solve(gr);
+    const double decrement = -gr.dot(dy);
+    const Eigen::VectorXd dxFull = assembler.expandDirection(dy);
+    Eigen::MatrixX2d dx(n, 2);
+    dx.col(0) = dxFull.head(n);
+    dx.col(1) = dxFull.tail(n);
+    const double e0 = energy(uv);
+    double alpha = std::min(1.0, 0.9 * maxStepAlong(uv, dx));
+    for (int k = 0; k < 40; ++k, alpha *= 0.5) {
+      const Eigen::MatrixX2d trial = uv + alpha * dx;
+      const double e = energy(trial);
+      if (e <= e0 - 1e-4 * alpha * decrement) {
+        uv = trial;
+            return decrement / std::max(e0, 1e-300);
+      }
+    }
+    return 0.0;  // no decrease possible at machine precision: converged
+  }
+
+  Result<InjectiveResult> run(const Eigen::MatrixX2d* start, const std::vector<Eigen::Matrix2d>& targets,
+                              const JobContext& context);
+};
+
+InjectiveSolver::InjectiveSolver(InjectiveOptions options) : impl_(std::make_unique<Impl>()) { impl_->options = options; }
+InjectiveSolver::~InjectiveSolver() = default;
+InjectiveSolver::InjectiveSolver(InjectiveSolver&&) noexcept = default;
+InjectiveSolver& InjectiveSolver::operator=(InjectiveSolver&&) noexcept = default;
+int InjectiveSolver::analyzeCount() const { return impl_->chol.analyzeCount(); }
+
+Status InjectiveSolver::analyze(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, const FlatConstraints& constraints) {
+  impl_->ready = false;
+  if (auto s = impl_->options.Check(); !s) return s;
+  if (auto s = impl_->system.setMesh(V, F); !s) return s;
+  impl_->V = V;
+  return setConstraints(constraints);
+}
+
+Status InjectiveSolver::setConstraints(const FlatConstraints& constraints) {
+  RECTO_CHECK(impl_->system.vertexCount() > 0, "InjectiveSolver::setConstraints before analyze");
+  impl_->ready = false;
+  if (auto s = impl_->system.setConstraints(constraints); !s) return s;
+  impl_->constraints = constraints;
+  if (auto s = impl_->rebuildAssembler(); !s) return s;
+  impl_->ready = true;
+  return {};
+}
+
+Result<InjectiveResult> InjectiveSolver::solve(const std::vector<Eigen::Matrix2d>& targets, const JobContext& context) {
+  return impl_->run(nullptr, targets, context);
+}
+
+Result<InjectiveResult> InjectiveSolver::solveFrom(const Eigen::MatrixX2d& start, const std::vector<Eigen::Matrix2d>& targets,
+                                                   const JobContext& context) {
+  return impl_->run(&start, targets, context);
+}
+
+Result<InjectiveResult> InjectiveSolver::Impl::run(const Eigen::MatrixX2d* start,
+                                                   const std::vector<Eigen::Matrix2d>& targets,
+                                                   const JobContext& context) {
+  RECTO_CHECK(ready, "InjectiveSolver::solve before a successful analyze");
+  if (auto st = detail::checkTargets(targets, F().rows()); !st) return st.error();
+  const auto t0 = std::chrono::steady_clock::now();
+  const int n = nv();
+  if (start != nullptr && (start->rows() != n || !start->allFinite())) {
+    return Error{ErrorCode::BadInput, "the warm start must have one finite (u, v) per vertex"};
+  }
+  if (start != nullptr && countFlipped(F(), *start) > 0) {
+    return Error{ErrorCode::BadInput, "the warm start folds triangles; start from a flip-free map"};
+  }
+  if (auto st = system.setValues(constraints, start != nullptr ? *start : Eigen::MatrixX2d()); !st) return st.error();
+  prepareTargets(targets);
+  InjectiveResult r;
+  context.progress(0.0, "injective inversion: linear solve");
+  const Eigen::MatrixX2d linear = system.solveLinear(targets, nullptr);
+  r.linearEnergy = system.dataEnergy(linear, targets);
+  r.linearFlipped = countFlipped(F(), linear);
+  Eigen::MatrixX2d uv;
+  if (start != nullptr) {
+    uv = *start;
+    r.start = InjectiveStart::Given;
+  } else if (r.linearFlipped == 0 && std::isfinite(energy(linear))) {
+    uv = linear;
+    r.start = InjectiveStart::LinearSolution;
+  } else {
+    // Tutte embedding onto a circle of the targets' total area, rotated and moved onto the
+    // linear solution (Procrustes without reflection) so the constraints are nearly met.
+    double targetArea = 0;
+    for (Eigen::Index t = 0; t < F().rows(); ++t) targetArea += system.frames().area(t) * s[std::size_t(t)];
+    auto tutte = tutteEmbedding(V, F(), std::sqrt(targetArea / std::numbers::pi));
+    if (!tutte) return tutte.error();
+    uv = std::move(tutte).value();
+    const Eigen::RowVector2d cu = uv.colwise().mean(), cl = linear.colwise().mean();
+    const Eigen::Matrix2d M = (uv.rowwise() - cu).transpose() * (linear.rowwise() - cl);
+    const double angle = std::atan2(M(0, 1) - M(1, 0), M(0, 0) + M(1, 1));
+    Eigen::Matrix2d R;
+    R << std::cos(angle), -std::sin(angle), std::sin(angle), std::cos(angle);
+    uv = ((uv.rowwise() - cu) * R.transpose()).rowwise() + cl;
+    r.start = InjectiveStart::Tutte;
+    if (countFlipped(F(), uv) > 0) return Error{ErrorCode::Internal, "the Tutte embedding folds triangles"};
+  }
+  Eigen::VectorXd bFull(2 * n);
+  bFull << system.linearTerm(targets, 0), system.linearTerm(targets, 1);
+  const double gradientScale = std::max(assembler.reduce(bFull).lpNorm<Eigen::Infinity>(), 1e-300);
+  auto constraintGap = [&](const Eigen::MatrixX2d& x) { return detail::constraintResidual(system, x); };
+  double valueScale = 1e-300;
+  for (int a = 0; a < 2; ++a) {
+    if (system.values(a).size() > 0) valueScale = std::max(valueScale, system.values(a).cwiseAbs().maxCoeff());
+  }
+  valueScale = std::max(valueScale, (uv.colwise().maxCoeff() - uv.colwise().minCoeff()).norm());
+  int iterations = 0;
+  double lastDecrement = 0;
+  // Sub-steps towards the hard constraints: move along the smoothest correction (the linear
+  // solve whose targets are the current Jacobians) as far as no triangle degenerates, then
+  // let Newton relax the barrier before the next step.
+  while (constraintGap(uv) > 1e-12 * valueScale) {
+    if (context.stopRequested()) return Error{ErrorCode::Cancelled, "injective inversion cancelled"};
+    if (r.substeps >= options.maxSubsteps) {
+      return Error{ErrorCode::BadInput, "the hard constraints cannot be met without folding triangles (stopped after " +
+                                            std::to_string(r.substeps) + " sub-steps)"};
+    }
+    ++r.substeps;
+    std::vector<Eigen::Matrix2d> current(std::size_t(F().rows()));
+    for (Eigen::Index t = 0; t < F().rows(); ++t) current[std::size_t(t)] = jacobian(uv, t);
+    const Eigen::MatrixX2d delta = system.solveLinear(current, nullptr) - uv;
+    const double alphaMax = maxStepAlong(uv, delta);
+    const double beta = alphaMax > 1.0 ? 1.0 : 0.8 * alphaMax;
+    if (!(beta > 1e-12)) {
+      return Error{ErrorCode::BadInput, "the hard constraints cannot be met without folding triangles"};
+    }
+    uv += beta * delta;
+    if (beta == 1.0) uv = system.project(uv);
+    context.progress(0.5 * std::min(1.0, double(r.substeps) / options.maxSubsteps), "injective inversion: constraints");
+    for (int k = 0; k < options.newtonPerSubstep && iterations < options.maxIterations; ++k, ++iterations) {
+      auto step = newtonStep(uv, gradientScale);
+      if (!step) return step.error();
+      if (*step <= options.tolerance) break;
+    }
+  }
+  for (; iterations < options.maxIterations; ++iterations) {
+    if (context.stopRequested()) return Error{ErrorCode::Cancelled, "injective inversion cancelled"};
+    auto step = newtonStep(uv, gradientScale);
+    if (!step) return step.error();
+    lastDecrement = *step;
+    context.progress(0.5 + 0.5 * double(iterations) / options.maxIterations, "injective inversion: Newton");
+    if (lastDecrement <= options.tolerance) break;
+  }
+  uv = system.project(uv);
+  r.uv = uv;
+  r.minDeterminant = std::numeric_limits<double>::infinity();
+  for (Eigen::Index t = 0; t < F().rows(); ++t) r.minDeterminant = std::min(r.minDeterminant, jacobian(uv, t).determinant());
+  if (!uv.allFinite()) return Error{ErrorCode::Internal, "the injective solve produced non-finite positions"};
+  if (!(r.minDeterminant > options.minDeterminant * detReference)) {
+    return Error{ErrorCode::BadInput, "no flip-free map found: a triangle degenerates (min det " +
+                                          std::to_string(r.minDeterminant) + ")"};
+  }
+  r.energy = system.dataEnergy(uv, targets);
+  r.constraintResidual = constraintGap(uv);
+  r.report.iterations = iterations;
+  r.report.residual = lastDecrement;
+  r.report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  context.progress(1.0, "injective inversion");
+  return r;
+}
+
+Result<InjectiveResult> injectiveInversion(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F,
+                                           const std::vector<Eigen::Matrix2d>& targets,
+                                           const FlatConstraints& constraints, const InjectiveOptions& options,
+                                           const JobContext& context) {
+  InjectiveSolver solver(options);
+  if (auto s = solver.analyze(V, F, constraints); !s) return s.error();
+  return solver.solve(targets, context);
+}
+
+}  // namespace recto::param

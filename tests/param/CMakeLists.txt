@@ -1,0 +1,7 @@
+recto_add_test(param_lscm_test SOURCES lscm_test.cpp DEPS recto::param LABELS param)
+recto_add_test(param_harmonic_test SOURCES harmonic_test.cpp DEPS recto::param LABELS param)
+recto_add_test(param_direction_field_test SOURCES direction_field_test.cpp DEPS recto::param LABELS param)
+recto_add_test(param_poisson_test SOURCES poisson_test.cpp DEPS recto::param LABELS param)
+recto_add_test(param_injective_test SOURCES injective_test.cpp DEPS recto::param LABELS param)
+recto_add_test(param_distortion_test SOURCES distortion_test.cpp DEPS recto::param LABELS param)
+recto_add_test(param_flatten_cli_test SOURCES flatten_cli_test.cpp DEPS recto::param nlohmann_json::nlohmann_json LABELS param)

@@ -1,0 +1,66 @@
+// Direction fields: a constant field on a plane, and parallel transport across a bent strip.
+#include <gtest/gtest.h>
+
+#include "recto/param/direction_field.h"
+#include "sheet_meshes.h"
+
+namespace recto::param {
+namespace {
+
+TEST(DirectionField, ReproducesAConstantFieldOnAPlane) {
+  const mesh::TriangleMesh grid = test::planarGrid(20, 15, 1.0, 0.3);
+  const Eigen::MatrixX3d V = test::rigidlyMoved(grid.V);
+  const Eigen::Matrix3d R = (Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized())).toRotationMatrix();
+  const Eigen::Vector3d d = R * Eigen::Vector3d(1, 2, 0).normalized();
+  const std::vector<int> faces{0, 101, 377, 599};
+  Eigen::MatrixX3d dirs(4, 3);
+  for (int i = 0; i < 4; ++i) dirs.row(i) = (i + 1.0) * d.transpose();  // lengths do not matter
+  auto r = directionField(V, grid.F, faces, dirs);
+  ASSERT_TRUE(r) << r.error().message;
+  for (Eigen::Index f = 0; f < grid.F.rows(); ++f) EXPECT_LT((r->directions.row(f).transpose() - d).norm(), 1e-9) << f;
+}
+
+TEST(DirectionField, RotatesConsistentlyAcrossABentStrip) {
+  // A strip 60 long, 6 wide, rolled around the y axis with radius 12 (5 rad: more than a half turn).
+  const int n = 60, m = 6;
+  const double R = 12;
+  mesh::TriangleMesh strip = test::planarGrid(n, m, 1.0, 0.0);
+  for (Eigen::Index v = 0; v < strip.V.rows(); ++v) {
+    const double x = strip.V(v, 0);
+    strip.V.row(v) << R * std::sin(x / R), strip.V(v, 1), R * (1 - std::cos(x / R));
+  }
+  for (int symmetry : {1, 2}) {
+    DirectionFieldOptions options;
+    options.symmetry = symmetry;
+    // One constraint at the start, along the strip: the field must follow the bend.
+    Eigen::MatrixX3d dirs(1, 3);
+    dirs << 1, 0, 0;
+    auto r = directionField(strip.V, strip.F, {0}, dirs, options);
+    ASSERT_TRUE(r) << r.error().message;
+    double worst = 0;
+    for (Eigen::Index f = 0; f < strip.F.rows(); ++f) {
+      double x = 0;
+      for (int k = 0; k < 3; ++k) x += double(strip.F(f, k) % (n + 1)) / 3;  // unrolled x of the corners
+      const Eigen::Vector3d tangent(std::cos(x / R), 0, std::sin(x / R));
+      const double c = r->directions.row(f).dot(tangent);
+      worst = std::max(worst, 1 - (symmetry == 2 ? std::abs(c) : c));
+    }
+    EXPECT_LT(worst, 1e-3) << "symmetry " << symmetry;  // faces' own tangent vs the centroid's: O(h/R)²
+    EXPECT_LT(r->report.residual, 1e-10);
+  }
+}
+
+TEST(DirectionField, ErrorsAreClear) {
+  const mesh::TriangleMesh grid = test::planarGrid(4, 4);
+  Eigen::MatrixX3d normal(1, 3);
+  normal << 0, 0, 1;  // not tangent to the (planar) face
+  EXPECT_FALSE(directionField(grid.V, grid.F, {3}, normal));
+  EXPECT_FALSE(directionField(grid.V, grid.F, {}, Eigen::MatrixX3d(0, 3)));
+  EXPECT_FALSE(directionField(grid.V, grid.F, {99}, Eigen::MatrixX3d::Ones(1, 3)));
+  DirectionFieldOptions bad;
+  bad.symmetry = 0;
+  EXPECT_FALSE(directionField(grid.V, grid.F, {3}, Eigen::MatrixX3d::Ones(1, 3), bad));
+}
+
+}  // namespace
+}  // namespace recto::param
