@@ -97,7 +97,12 @@ int qualityOfMesh(const Args& args) {
   result.vertexScalars["dpi"] = maps.dpi;
   result.vertexScalars["anisotropy"] = maps.anisotropy;
   result.vertexScalars["best_dpi"] = maps.bestDpi;
-  result.vertexScalars["camera"] = maps.camera.cast<double>();
+  // COLMAP image id of the most-weighted camera (0 = unseen), as synth's dpi.ply names it.
+  Eigen::VectorXd bestImage = Eigen::VectorXd::Zero(mesh->V.rows());
+  for (Eigen::Index v = 0; v < bestImage.rows(); ++v) {
+    if (maps.camera(v) >= 0) bestImage(v) = model->cameras[std::size_t(maps.camera(v))].imageId;
+  }
+  result.vertexScalars["best_image"] = bestImage;
   if (auto s = mesh::writePly(out / "quality.ply", result); !s) return fail(s.error());
   quality::HeatMapOptions dpiScale;
   dpiScale.marks = {thresholds.minimumDpi, thresholds.idealDpi};

@@ -8,11 +8,12 @@
 
 namespace recto::synth {
 
-double viewCost(const Camera& camera, const Eigen::Vector3d& p, const Eigen::Vector3d& n, const BestViewWeights& weights) {
+double viewCost(const Camera& camera, const Eigen::Vector3d& p, const Eigen::Vector3d& n, double nearestDistance,
+                const BestViewWeights& weights) {
   const Eigen::Vector3d toCamera = camera.centre() - p;
   const double distance = toCamera.norm();
   const double cosine = std::clamp(n.dot(toCamera / distance), -1.0, 1.0);
-  return weights.angle * std::acos(cosine) + weights.distance * distance;
+  return weights.angle * std::acos(cosine) + weights.distance * distance / nearestDistance;
 }
 
 Eigen::Matrix2d samplingJacobian(const Camera& camera, const Eigen::Vector3d& p, const Eigen::Vector3d& n) {
@@ -53,10 +54,13 @@ VertexSampling vertexSampling(const mesh::TriangleMesh& sheet, const std::vector
   out.anisotropy = Eigen::VectorXd::Zero(n);
   for (Eigen::Index v = 0; v < n; ++v) {
     const Eigen::Vector3d p = sheet.V.row(v).transpose(), nv = normals.row(v).transpose();
-    double best = std::numeric_limits<double>::infinity();
+    double best = std::numeric_limits<double>::infinity(), nearest = best;
+    for (std::size_t c = 0; c < cameras.size(); ++c) {
+      if (visible[c][std::size_t(v)]) nearest = std::min(nearest, (cameras[c].centre() - p).norm());
+    }
     for (std::size_t c = 0; c < cameras.size(); ++c) {
       if (!visible[c][std::size_t(v)]) continue;
-      const double cost = viewCost(cameras[c], p, nv, weights);
+      const double cost = viewCost(cameras[c], p, nv, nearest, weights);
       if (cost < best) { best = cost; out.bestCamera(v) = int(c); }
     }
     if (out.bestCamera(v) < 0) continue;

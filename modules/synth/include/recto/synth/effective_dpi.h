@@ -4,9 +4,10 @@
 /// measure the same thing.
 ///
 /// Best camera of a vertex p with unit normal n (texturing weights of DESIGN.md):
-///   cost(C) = w_ang · acos(n · v) + w_res · |p − O_C|,   v = (O_C − p) / |O_C − p|,
-/// with w_ang = 5 (per radian) and w_res = 1 (per millimetre of the metric frame), over the
-/// cameras that see p; p is seen when it projects inside the image, faces the camera and is not
+///   cost(C) = w_ang · acos(n · v) + w_res · |p − O_C| / d_min,   v = (O_C − p) / |O_C − p|,
+/// with w_ang = 5 (per radian) and w_res = 1, where d_min is the distance of the nearest camera
+/// that sees p (so the distance term is 1 for that camera and the two terms are comparable in
+/// any unit), over the cameras that see p — the same rule as recto::reconstruct::viewPenalty; p is seen when it projects inside the image, faces the camera and is not
 /// occluded, eroded so that it counts only if every incident triangle is seen (all three of its
 /// corners seen).
 ///
@@ -27,11 +28,11 @@ namespace recto::synth {
 /// Weights of the best-camera cost.
 struct BestViewWeights {
   double angle = 5.0;     ///< per radian between normal and viewing direction
-  double distance = 1.0;  ///< per millimetre from the camera centre
+  double distance = 1.0;  ///< per multiple of the nearest seeing camera's distance
 };
 
-/// cost(C) above, for a point `p` (mm) with unit normal `n`.
-double viewCost(const Camera& camera, const Eigen::Vector3d& p, const Eigen::Vector3d& n,
+/// cost(C) above, for a point `p` (mm) with unit normal `n`, given d_min.
+double viewCost(const Camera& camera, const Eigen::Vector3d& p, const Eigen::Vector3d& n, double nearestDistance,
                 const BestViewWeights& weights = {});
 
 /// J above (pixels per inch), in the tangent frame t1 = normalised projection of the world x axis
