@@ -159,9 +159,8 @@ TopologySummary describeTopology(const Eigen::MatrixX3i& F, int vertexCount) {
   return s;
 }
 
-Status checkDisc(const Eigen::MatrixX3i& F, int vertexCount) {
-  if (F.rows() == 0) return Error{ErrorCode::BadInput, "the mesh has no faces"};
-  const TopologySummary s = describeTopology(F, vertexCount);
+Status checkConnectedManifold(const TopologySummary& s) {
+  if (s.faces == 0) return Error{ErrorCode::BadInput, "the mesh has no faces"};
   if (s.nonManifoldEdges > 0) {
     return Error{ErrorCode::BadInput, "the mesh has " + std::to_string(s.nonManifoldEdges) +
                                           " non-manifold edges (shared by more than two triangles)"};
@@ -171,8 +170,15 @@ Status checkDisc(const Eigen::MatrixX3i& F, int vertexCount) {
                                           " non-manifold (bow-tie) vertices"};
   }
   if (s.components != 1) {
-    return Error{ErrorCode::BadInput, "the mesh has " + std::to_string(s.components) + " disconnected pieces; a disc has one"};
+    return Error{ErrorCode::BadInput, "the mesh has " + std::to_string(s.components) + " disconnected pieces"};
   }
+  return {};
+}
+
+Status checkDisc(const Eigen::MatrixX3i& F, int vertexCount) {
+  if (F.rows() == 0) return Error{ErrorCode::BadInput, "the mesh has no faces"};
+  const TopologySummary s = describeTopology(F, vertexCount);
+  if (auto status = checkConnectedManifold(s); !status) return status;
   if (s.boundaryLoops != 1) {
     return Error{ErrorCode::BadInput, s.boundaryLoops == 0
                                           ? std::string("the mesh is closed (no boundary); a disc has one boundary loop")

@@ -46,6 +46,10 @@ struct TopologySummary {
 };
 TopologySummary describeTopology(const Eigen::MatrixX3i& F, int vertexCount);
 
+/// Ok when the faces form one connected surface without non-manifold edges or bow-tie
+/// vertices — what every flattening needs, holes allowed. BadInput saying what is wrong.
+Status checkConnectedManifold(const TopologySummary& summary);
+
 /// Ok when the faces form one connected, manifold surface with exactly one boundary loop and
 /// genus 0 (a topological disc). Otherwise BadInput saying what is wrong, e.g. "the mesh has
 /// 11 boundary loops (holes); a disc has one".
