@@ -15,7 +15,7 @@ namespace {
 
 std::vector<Command> allCommands() {
   std::vector<Command> all;
-  for (auto group : {bookCommands, folioCommands, importCommands, fsckCommands, eventsCommands, qualityCommands}) {
+  for (auto group : {bookCommands, folioCommands, importCommands, fsckCommands, eventsCommands, qualityCommands, textureCommands}) {
     auto commands = group();
     all.insert(all.end(), commands.begin(), commands.end());
   }

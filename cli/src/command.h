@@ -29,6 +29,7 @@ std::vector<Command> importCommands();
 std::vector<Command> fsckCommands();
 std::vector<Command> eventsCommands();
 std::vector<Command> qualityCommands();
+std::vector<Command> textureCommands();
 std::vector<Command> paramCommands();  // flatten (modules/param)
 std::vector<Command> synthCommands();  // synth (modules/synth)
 
