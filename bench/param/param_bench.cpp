@@ -99,12 +99,14 @@ void row(const char* what, int faces, double ours, double cgal, const char* targ
 int main(int argc, char** argv) {
   int runs = 3;
   bool cgal = true, large = true;
+  std::string only;  // run only the groups whose key contains this (lscm, arap, patch, fields, injective)
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--runs") == 0 && i + 1 < argc) runs = std::max(1, std::atoi(argv[++i]));
     else if (std::strcmp(argv[i], "--no-cgal") == 0) cgal = false;
     else if (std::strcmp(argv[i], "--no-large") == 0) large = false;
+    else if (std::strcmp(argv[i], "--only") == 0 && i + 1 < argc) only = argv[++i];
     else {
-      std::fprintf(stderr, "usage: bench_param [--runs N] [--no-cgal] [--no-large]\n");
+      std::fprintf(stderr, "usage: bench_param [--runs N] [--no-cgal] [--no-large] [--only lscm|arap|patch|fields|injective]\n");
       return 2;
     }
   }
@@ -117,9 +119,10 @@ int main(int argc, char** argv) {
   std::printf("|%s|%s|%s|%s|%s|%s|\n", std::string(36, '-').c_str(), std::string(10, '-').c_str(),
               std::string(12, '-').c_str(), std::string(12, '-').c_str(), std::string(10, '-').c_str(),
               std::string(24, '-').c_str());
+  auto want = [&](const char* key) { return only.empty() || std::string(key).find(only) != std::string::npos; };
   std::vector<int> sizes{50000};
   if (large) sizes.push_back(500000);
-  for (int size : sizes) {
+  for (int size : want("lscm") ? sizes : std::vector<int>{}) {
     const mesh::TriangleMesh m = sheet(size);
     const int faces = int(m.F.rows());
     const double ours = timeIt(runs, [&] { return bool(param::lscm(m.V, m.F)); });
@@ -136,7 +139,7 @@ int main(int argc, char** argv) {
 
   const mesh::TriangleMesh m = sheet(50000);
   const int faces = int(m.F.rows());
-  {
+  if (want("arap")) {
     const double ours = timeIt(runs, [&] { return bool(param::arap(m.V, m.F)); });
     double theirs = 0;
 #ifdef RECTO_BENCH_HAS_CGAL
@@ -149,7 +152,7 @@ int main(int argc, char** argv) {
     row("injective ARAP (never folds)", faces, timeIt(runs, [&] { return bool(param::injectiveArap(m.V, m.F)); }), 0,
         "-");
   }
-  {
+  if (want("patch")) {
     // Local flattening: the patch of ~3k triangles around the middle, extraction + LSCM.
     param::PatchExtractor extractor(m.V, m.F);
     param::PatchOptions po;
@@ -166,7 +169,7 @@ int main(int argc, char** argv) {
     });
     row("local flattening (patch + LSCM)", patchFaces, t, 0, "<= 0.010");
   }
-  {
+  if (want("fields")) {
     const mesh::EdgeTopology topo = mesh::edgeTopology(m.F, int(m.V.rows()));
     std::vector<int> constrained;
     for (int v = 0; v < m.V.rows(); v += int(m.V.rows()) / 100) constrained.push_back(v);
@@ -183,7 +186,7 @@ int main(int argc, char** argv) {
     row("direction field", faces,
         timeIt(std::max(runs, 5), [&] { return bool(param::directionField(m.V, m.F, cf, dirs)); }), 0, "<= 0.050");
   }
-  {
+  if (want("injective")) {
     // Restoration-like inversion: smooth anisotropic letter scales, 20 text lines of 25
     // points and one pin; cold start, then the pin moves and the solve is warm-started.
     const int n = int(std::lround(std::sqrt(faces * 1.6 / 2)));  // columns of the grid

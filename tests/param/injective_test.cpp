@@ -151,5 +151,35 @@ TEST(Injective, TutteEmbeddingOfARealMeshIsInjective) {
   EXPECT_EQ(countFlipped(mesh->F, *uv), 0);
 }
 
+
+TEST(Injective, MovedPinReusesTheSystemAndMatchesAFreshSolve) {
+  // setConstraints with only a pin moved keeps the elimination and factorizations; the warm
+  // re-solve must equal a fresh solver's solve from the same start, and meet the new pin.
+  const Sheet s;
+  std::vector<Eigen::Matrix2d> T = s.identity;
+  for (std::size_t t = 0; t < T.size(); ++t) T[t] = Eigen::Vector2d(1.1, 0.95).asDiagonal() * T[t];
+  FlatConstraints c;
+  const Eigen::Vector3d mid(0.3, 0.3, 0.4);
+  c.sameV.push_back({{2 * (4 * 30 + 3), mid}, {2 * (4 * 30 + 20), mid}});
+  c.pinned.push_back({{2 * (15 * 30 + 15), mid}, Eigen::Vector2d(15.4, 15.3)});
+  InjectiveSolver solver;
+  ASSERT_TRUE(solver.analyze(s.sheet.V, s.sheet.F, c));
+  auto r = solver.solve(T);
+  ASSERT_TRUE(r) << r.error().message;
+  c.pinned[0].uv += Eigen::Vector2d(0.6, -0.4);
+  ASSERT_TRUE(solver.setConstraints(c));
+  auto w = solver.solveFrom(r->uv, T);
+  ASSERT_TRUE(w) << w.error().message;
+  InjectiveSolver fresh;
+  ASSERT_TRUE(fresh.analyze(s.sheet.V, s.sheet.F, c));
+  auto f = fresh.solveFrom(r->uv, T);
+  ASSERT_TRUE(f) << f.error().message;
+  EXPECT_LT((w->uv - f->uv).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_EQ(countFlipped(s.sheet.F, w->uv), 0);
+  Eigen::Vector2d pin = Eigen::Vector2d::Zero();
+  for (int k = 0; k < 3; ++k) pin += c.pinned[0].point.barycentric(k) * w->uv.row(s.sheet.F(c.pinned[0].point.face, k)).transpose();
+  EXPECT_LT((pin - c.pinned[0].uv).norm(), 1e-9);
+}
+
 }  // namespace
 }  // namespace recto::param

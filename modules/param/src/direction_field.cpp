@@ -39,7 +39,8 @@ Status DirectionFieldSolver::analyze(const Eigen::MatrixX3d& V, const Eigen::Mat
                                      const std::vector<int>& constrainedFaces) {
   Impl& m = *impl_;
   if (auto s = m.options.Check(); !s) return s;
-  if (auto s = detail::validateForParam(V, F, detail::TopologyRequirement::ManifoldEdges); !s) return s;
+  detail::MeshTopologyInfo info;
+  if (auto s = detail::validateForParam(V, F, detail::TopologyRequirement::ManifoldEdges, &info); !s) return s;
   if (constrainedFaces.empty()) return Error{ErrorCode::BadInput, "a direction field needs at least one constrained face"};
   const int nf = int(F.rows());
   m.frames = triangleFrames(V, F);
@@ -55,14 +56,29 @@ Status DirectionFieldSolver::analyze(const Eigen::MatrixX3d& V, const Eigen::Mat
   for (int f = 0; f < nf; ++f) {
     if (m.index[std::size_t(f)] >= 0) m.index[std::size_t(f)] = m.freeCount++;
   }
-  const mesh::EdgeTopology topo = mesh::edgeTopology(F, int(V.rows()));
+  if (!info.valid) {
+    // Unoriented or bow-tie meshes (edge-manifold still): take recto::mesh's edge structure.
+    const mesh::EdgeTopology topo = mesh::edgeTopology(F, int(V.rows()));
+    const auto ne = std::size_t(topo.edges.rows());
+    info.edgeV0.resize(ne);
+    info.edgeV1.resize(ne);
+    info.edgeF0.resize(ne);
+    info.edgeF1.resize(ne);
+    for (std::size_t e = 0; e < ne; ++e) {
+      info.edgeV0[e] = topo.edges(Eigen::Index(e), 0);
+      info.edgeV1[e] = topo.edges(Eigen::Index(e), 1);
+      info.edgeF0[e] = topo.edgeFaces(Eigen::Index(e), 0);
+      info.edgeF1[e] = topo.edgeFaces(Eigen::Index(e), 1);
+    }
+  }
+  const auto edgeCount = Eigen::Index(info.edgeV0.size());
   std::vector<Eigen::Triplet<double, int>> ta, tb;
-  ta.reserve(std::size_t(topo.edges.rows()) * 8);
+  ta.reserve(std::size_t(edgeCount) * 10 + 2 * std::size_t(m.freeCount));
   const int n = m.options.symmetry;
-  for (Eigen::Index e = 0; e < topo.edges.rows(); ++e) {
-    const int f = topo.edgeFaces(e, 0), g = topo.edgeFaces(e, 1);
+  for (std::size_t e = 0; e < std::size_t(edgeCount); ++e) {
+    const int f = info.edgeF0[e], g = info.edgeF1[e];
     if (g < 0) continue;
-    const Eigen::Vector3d edge = V.row(topo.edges(e, 1)) - V.row(topo.edges(e, 0));
+    const Eigen::Vector3d edge = V.row(info.edgeV1[e]) - V.row(info.edgeV0[e]);
     std::complex<double> ef(edge.dot(m.frames.e1.row(f)), edge.dot(m.frames.e2.row(f)));
     std::complex<double> eg(edge.dot(m.frames.e1.row(g)), edge.dot(m.frames.e2.row(g)));
     ef /= std::abs(ef);

@@ -105,6 +105,7 @@ Status FlatSystem::setMesh(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F)
   if (auto s = validateForParam(V, F, TopologyRequirement::Disc); !s) return s;
   nv_ = int(V.rows());
   F_ = F;
+  hasStructure_ = structureReused_ = false;
   frames_ = triangleFrames(V, F);
   laplacianBlocks_.assign(std::size_t(F.rows()) * 9, 0.0);
   std::vector<Eigen::Triplet<double, int>> trip;
@@ -125,8 +126,44 @@ Status FlatSystem::setMesh(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F)
   return {};
 }
 
+namespace {
+
+bool samePoint(const SurfacePoint& a, const SurfacePoint& b) {
+  return a.face == b.face && a.barycentric == b.barycentric;
+}
+
+bool sameSets(const std::vector<std::vector<SurfacePoint>>& a, const std::vector<std::vector<SurfacePoint>>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (a[i].size() != b[i].size()) return false;
+    for (std::size_t j = 0; j < a[i].size(); ++j) {
+      if (!samePoint(a[i][j], b[i][j])) return false;
+    }
+  }
+  return true;
+}
+
+// Same rows of C (the pins' positions only enter the right-hand side).
+bool sameStructure(const FlatConstraints& a, const FlatConstraints& b) {
+  if (a.pinned.size() != b.pinned.size() || !sameSets(a.sameU, b.sameU) || !sameSets(a.sameV, b.sameV)) return false;
+  for (std::size_t i = 0; i < a.pinned.size(); ++i) {
+    if (!samePoint(a.pinned[i].point, b.pinned[i].point)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 Status FlatSystem::setConstraints(const FlatConstraints& constraints) {
   RECTO_CHECK(nv_ > 0, "FlatSystem::setConstraints before setMesh");
+  structureReused_ = false;
+  if (hasStructure_ && sameStructure(structure_, constraints)) {
+    // Only values changed: the elimination, the reduced matrices and their factorizations stand.
+    if (auto s = setValues(constraints, {}); !s) return s;
+    structureReused_ = true;
+    return {};
+  }
+  hasStructure_ = false;
   gaugeVertex_ = F_(0, 0);
   if (!constraints.pinned.empty()) gaugeVertex_ = -1;
   for (int a = 0; a < 2; ++a) {
@@ -148,7 +185,10 @@ Status FlatSystem::setConstraints(const FlatConstraints& constraints) {
       return Error{ErrorCode::BadInput, "the constrained Poisson system is singular"};
     }
   }
-  return setValues(constraints, {});
+  if (auto s = setValues(constraints, {}); !s) return s;
+  structure_ = constraints;
+  hasStructure_ = true;
+  return {};
 }
 
 Status FlatSystem::setValues(const FlatConstraints& constraints, const Eigen::MatrixX2d& gaugeUv, double tolerance) {

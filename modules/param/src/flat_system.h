@@ -50,6 +50,19 @@ class FlatSystem {
   /// and factorizes the reduced Laplacians; reuses the symbolic analysis when the pattern is
   /// unchanged. BadInput for bad points, Conflict-like BadInput for inconsistent constraints.
   Status setConstraints(const FlatConstraints& constraints);
+  /// Whether the last setConstraints() kept the previous elimination and factorizations
+  /// (the constraint structure was unchanged: only pin positions moved).
+  [[nodiscard]] bool structureReused() const { return structureReused_; }
+  /// Nᵀ g for axis a (g: #V), (Nᵀ L N)⁻¹ r, and N y (without the particular part).
+  [[nodiscard]] Eigen::VectorXd reduce(int axis, const Eigen::VectorXd& g) const {
+    return assembler_[std::size_t(axis)].reduce(g);
+  }
+  [[nodiscard]] Eigen::VectorXd solveReduced(int axis, const Eigen::VectorXd& r) const {
+    return chol_[std::size_t(axis)].solve(r);
+  }
+  [[nodiscard]] Eigen::VectorXd expandDirection(int axis, const Eigen::VectorXd& y) const {
+    return assembler_[std::size_t(axis)].expandDirection(y);
+  }
   /// The constraint values: pins from the constraints, gauges from `gaugeUv` (#V×2 or empty
   /// for zero). Checks consistency.
   Status setValues(const FlatConstraints& constraints, const Eigen::MatrixX2d& gaugeUv, double tolerance = 1e-9);
@@ -86,6 +99,9 @@ class FlatSystem {
   std::array<int, 2> gaugeRow_{-1, -1};
   int gaugeVertex_ = 0;
   std::vector<double> laplacianBlocks_;
+  // The structure (points, not pin positions) the current elimination was built for.
+  FlatConstraints structure_;
+  bool hasStructure_ = false, structureReused_ = false;
 };
 
 }  // namespace recto::param::detail

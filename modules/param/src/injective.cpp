@@ -133,6 +133,7 @@ struct InjectiveSolver::Impl {
   detail::SparseCholesky chol;
   detail::SpMat H;
   bool ready = false;
+  bool assemblerReady = false;  // the 2-axis Newton assembler, built on the first barrier step
   // Per solve.
   std::vector<Eigen::Matrix2d> T;
   std::vector<double> s;  // barrier scale per triangle
@@ -177,10 +178,6 @@ struct InjectiveSolver::Impl {
     return best;
   }
 
-  Status rebuildAssembler() {
-    assembler.build(F(), 2, {&system.elimination(0), &system.elimination(1)});
-    return {};
-  }
 
   void prepareTargets(const std::vector<Eigen::Matrix2d>& targets) {
     T = targets;
@@ -196,12 +193,23 @@ struct InjectiveSolver::Impl {
 
   // One projected-Newton step with the flip-preventing line search. Returns the relative
   // decrement (0 when converged without a factorization) or an error.
-  Result<double> newtonStep(Eigen::MatrixX2d& uv, double gradientScale) {
+  // Nᵀ g for both axes (g: 2·#V, axis-major), as [axis 0 free; axis 1 free].
+  Eigen::VectorXd reduceBoth(const Eigen::VectorXd& g) const {
+    const int n = nv();
+    const Eigen::VectorXd r0 = system.reduce(0, g.head(n)), r1 = system.reduce(1, g.tail(n));
+    Eigen::VectorXd r(r0.size() + r1.size());
+    r << r0, r1;
+    return r;
+  }
+
+  // Per-triangle gradient (and, with blocks != nullptr, the clamped 6×6 Hessian blocks) of the
+  // energy at uv; returns whether any barrier is active.
+  bool localTerms(const Eigen::MatrixX2d& uv, Eigen::VectorXd& g, std::vector<double>* blocksOut) const {
     const auto& fr = system.frames();
     const int n = nv();
     const Eigen::Index nf = F().rows();
-    blocks.assign(std::size_t(nf) * 36, 0.0);
-    Eigen::VectorXd g = Eigen::VectorXd::Zero(2 * n);
+    g.setZero(2 * n);
+    bool active = false;
     const double mu = options.barrierWeight, tau = options.barrierThreshold;
     for (Eigen::Index t = 0; t < nf; ++t) {
       const Eigen::Matrix2d J = jacobian(uv, t);
@@ -214,16 +222,19 @@ struct InjectiveSolver::Impl {
       const double det = J.determinant();
       const Barrier b = barrier(det / (tau * st));
       if (b.d1 != 0 || b.d2 != 0) {
+        active = true;
         Vec4 cof;
         cof << J(1, 1), -J(1, 0), -J(0, 1), J(0, 0);
-        Mat4 Hdet = Mat4::Zero();
-        Hdet(0, 3) = Hdet(3, 0) = 1;
-        Hdet(1, 2) = Hdet(2, 1) = -1;
         gJ += A * mu * b.d1 / tau * cof;
-        HJ += A * mu * (b.d2 / (tau * tau * st) * cof * cof.transpose() + b.d1 / tau * Hdet);
-        Eigen::SelfAdjointEigenSolver<Mat4> eig(HJ);
-        const Vec4 lambda = eig.eigenvalues().cwiseMax(1e-12 * A);
-        HJ = eig.eigenvectors() * lambda.asDiagonal() * eig.eigenvectors().transpose();
+        if (blocksOut != nullptr) {
+          Mat4 Hdet = Mat4::Zero();
+          Hdet(0, 3) = Hdet(3, 0) = 1;
+          Hdet(1, 2) = Hdet(2, 1) = -1;
+          HJ += A * mu * (b.d2 / (tau * tau * st) * cof * cof.transpose() + b.d1 / tau * Hdet);
+          Eigen::SelfAdjointEigenSolver<Mat4> eig(HJ);
+          const Vec4 lambda = eig.eigenvalues().cwiseMax(1e-12 * A);
+          HJ = eig.eigenvectors() * lambda.asDiagonal() * eig.eigenvectors().transpose();
+        }
       }
       Mat46 D = Mat46::Zero();
       for (int k = 0; k < 3; ++k) {
@@ -232,18 +243,48 @@ struct InjectiveSolver::Impl {
         D(2, 3 + k) = fr.gradient(t, k);
         D(3, 3 + k) = fr.gradient(t, 3 + k);
       }
-      const Mat6 Hl = D.transpose() * HJ * D;
       const Eigen::Matrix<double, 6, 1> gl = D.transpose() * gJ;
-      std::copy(Hl.data(), Hl.data() + 36, blocks.begin() + std::ptrdiff_t(t) * 36);
       for (int p = 0; p < 6; ++p) g((p / 3) * n + F()(t, p % 3)) += gl(p);
+      if (blocksOut != nullptr) {
+        const Mat6 Hl = D.transpose() * HJ * D;
+        std::copy(Hl.data(), Hl.data() + 36, blocksOut->begin() + std::ptrdiff_t(t) * 36);
+      }
     }
-    const Eigen::VectorXd gr = assembler.reduce(g);
+    return active;
+  }
+
+  // One projected-Newton step with the flip-preventing line search. Returns the relative
+  // decrement (0 when converged without a factorization) or an error.
+  Result<double> newtonStep(Eigen::MatrixX2d& uv, double gradientScale) {
+    const int n = nv();
+    Eigen::VectorXd g;
+    const bool active = localTerms(uv, g, nullptr);
+    const Eigen::VectorXd gr = reduceBoth(g);
     if (gr.size() == 0 || gr.lpNorm<Eigen::Infinity>() <= 1e-11 * gradientScale) return 0.0;
-    assembler.assemble(blocks, H);
-    if (auto st = chol.compute(H); !st) return Error{ErrorCode::Internal, "the Newton system is not positive definite"};
-    const Eigen::VectorXd dy = -chol.solve(gr);
+    const int n0 = system.elimination(0).freeCount(), n1 = system.elimination(1).freeCount();
+    Eigen::VectorXd dxFull(2 * n);
+    Eigen::VectorXd dy;
+    if (!active) {
+      // No barrier anywhere: the Hessian is 2·blockdiag(Nᵀ L N) per axis, already factorized by
+      // the flat system; no assembly or factorization.
+      dy.resize(n0 + n1);
+      if (n0 > 0) dy.head(n0) = -0.5 * system.solveReduced(0, gr.head(n0));
+      if (n1 > 0) dy.tail(n1) = -0.5 * system.solveReduced(1, gr.tail(n1));
+    } else {
+      if (!assemblerReady) {
+        assembler.build(F(), 2, {&system.elimination(0), &system.elimination(1)});
+        H = detail::SpMat();  // the old values do not fit the new pattern
+        assemblerReady = true;
+      }
+      blocks.resize(std::size_t(F().rows()) * 36);
+      localTerms(uv, g, &blocks);
+      assembler.assemble(blocks, H);
+      if (auto st = chol.compute(H); !st) return Error{ErrorCode::Internal, "the Newton system is not positive definite"};
+      dy = -chol.solve(gr);
+    }
     const double decrement = -gr.dot(dy);
-    const Eigen::VectorXd dxFull = assembler.expandDirection(dy);
+    dxFull.head(n) = system.expandDirection(0, dy.head(n0));
+    dxFull.tail(n) = system.expandDirection(1, dy.tail(n1));
     Eigen::MatrixX2d dx(n, 2);
     dx.col(0) = dxFull.head(n);
     dx.col(1) = dxFull.tail(n);
@@ -283,7 +324,7 @@ Status InjectiveSolver::setConstraints(const FlatConstraints& constraints) {
   impl_->ready = false;
   if (auto s = impl_->system.setConstraints(constraints); !s) return s;
   impl_->constraints = constraints;
-  if (auto s = impl_->rebuildAssembler(); !s) return s;
+  if (!impl_->system.structureReused()) impl_->assemblerReady = false;
   impl_->ready = true;
   return {};
 }
@@ -343,7 +384,7 @@ Result<InjectiveResult> InjectiveSolver::Impl::run(const Eigen::MatrixX2d* start
   }
   Eigen::VectorXd bFull(2 * n);
   bFull << system.linearTerm(targets, 0), system.linearTerm(targets, 1);
-  const double gradientScale = std::max(assembler.reduce(bFull).lpNorm<Eigen::Infinity>(), 1e-300);
+  const double gradientScale = std::max(reduceBoth(bFull).lpNorm<Eigen::Infinity>(), 1e-300);
   auto constraintGap = [&](const Eigen::MatrixX2d& x) { return detail::constraintResidual(system, x); };
   double valueScale = 1e-300;
   for (int a = 0; a < 2; ++a) {

@@ -45,10 +45,12 @@ std::array<int, 2> farBoundaryPair(const Eigen::MatrixX3d& V, const std::vector<
 Result<LscmResult> lscm(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, const LscmOptions& options,
                         const JobContext& context) {
   if (auto s = options.Check(); !s) return s.error();
+  detail::MeshTopologyInfo topology;
   if (auto s = detail::validateForParam(V, F,
                                         options.topology == LscmTopology::Disc
                                             ? detail::TopologyRequirement::Disc
-                                            : detail::TopologyRequirement::ConnectedWithBoundary);
+                                            : detail::TopologyRequirement::ConnectedWithBoundary,
+                                        &topology);
       !s) {
     return s.error();
   }
@@ -63,7 +65,7 @@ Result<LscmResult> lscm(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, co
     result.pinned = options.pinnedVertices;
     pinUv = options.pinnedUv;
   } else {
-    const auto loops = mesh::boundaryLoops(F, nv);
+    const auto loops = topology.valid ? std::move(topology.loops) : mesh::boundaryLoops(F, nv);
     RECTO_CHECK(!loops.empty(), "validated mesh without boundary");
     result.pinned = farBoundaryPair(V, loops.front());
     pinUv << 0, 0, (V.row(result.pinned[0]) - V.row(result.pinned[1])).norm(), 0;
