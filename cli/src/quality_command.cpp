@@ -9,7 +9,7 @@
 #include "recto/quality/effective_dpi.h"
 #include "recto/quality/heat_map.h"
 #include "recto/quality/quality_report.h"
-#include "recto/reconstruct/colmap_model.h"
+#include "seen_mesh.h"
 
 namespace recto::cli {
 namespace fs = std::filesystem;
@@ -61,12 +61,11 @@ int qualityOfMesh(const Args& args) {
   thresholds.idealDpi = *ideal;
   if (auto s = thresholds.Check(); !s) return fail(s.error());
 
-  auto mesh = mesh::readMesh(*meshPath);
-  if (!mesh) return fail(mesh.error());
-  if (auto s = mesh::validateMesh(*mesh); !s) return fail({ErrorCode::BadInput, *meshPath + ": " + s.error().message});
-  auto model = reconstruct::readColmapModel(*camerasPath);
-  if (!model) return fail(model.error());
-  if (model->cameras.empty()) return fail({ErrorCode::BadInput, *camerasPath + ": the model has no cameras"});
+  TerminalProgress progress(!args.flag("json"));
+  auto seen = loadSeenMesh(*meshPath, *camerasPath, {}, progress.context());
+  if (!seen) return fail(seen.error());
+  const mesh::TriangleMesh* mesh = &seen->mesh;
+  const reconstruct::SparseModel* model = &seen->model;
   if (auto images = args.value("images")) {
     for (const auto& c : model->cameras) {
       if (!fs::exists(fs::path(*images) / c.imageName)) {
@@ -75,13 +74,7 @@ int qualityOfMesh(const Args& args) {
     }
   }
 
-  TerminalProgress progress(!args.flag("json"));
-  const Eigen::MatrixX3d N = reconstruct::normalsFacingCameras(mesh->V, mesh::vertexNormals(mesh->V, mesh->F), model->cameras);
-  auto visibility = reconstruct::computeVisibility(mesh->V, mesh->F, N, model->cameras, {}, progress.context());
-  if (!visibility) return fail(visibility.error());
-  auto views = reconstruct::selectViews(mesh->V, N, model->cameras, *visibility, {});
-  if (!views) return fail(views.error());
-  const quality::DpiMaps maps = quality::computeDpiMaps(mesh->V, N, model->cameras, *visibility, *views, *mmPerUnit);
+  const quality::DpiMaps maps = quality::computeDpiMaps(mesh->V, seen->normals, model->cameras, seen->visibility, seen->views, *mmPerUnit);
   // Areas in mm² for the summary.
   const Eigen::MatrixX3d Vmm = mesh->V * *mmPerUnit;
   const quality::QualitySummary weighted = quality::summarise(Vmm, mesh->F, maps.dpi, maps.anisotropy, thresholds);
@@ -106,7 +99,7 @@ int qualityOfMesh(const Args& args) {
   if (auto s = mesh::writePly(out / "quality.ply", result); !s) return fail(s.error());
   quality::HeatMapOptions dpiScale;
   dpiScale.marks = {thresholds.minimumDpi, thresholds.idealDpi};
-  if (auto s = quality::writeHeatMap(out / "dpi.png", quality::renderHeatMap(mesh->V, mesh->F, N, maps.dpi, dpiScale)); !s) {
+  if (auto s = quality::writeHeatMap(out / "dpi.png", quality::renderHeatMap(mesh->V, mesh->F, seen->normals, maps.dpi, dpiScale)); !s) {
     return fail(s.error());
   }
   quality::HeatMapOptions anisotropyScale;
@@ -115,7 +108,7 @@ int qualityOfMesh(const Args& args) {
   anisotropyScale.marks = {2.0};
   anisotropyScale.unit = "";
   if (auto s = quality::writeHeatMap(out / "anisotropy.png",
-                                     quality::renderHeatMap(mesh->V, mesh->F, N, maps.anisotropy, anisotropyScale));
+                                     quality::renderHeatMap(mesh->V, mesh->F, seen->normals, maps.anisotropy, anisotropyScale));
       !s) {
     return fail(s.error());
   }

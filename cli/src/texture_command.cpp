@@ -7,9 +7,8 @@
 #include "command.h"
 #include "recto/capture/image_thumbnail.h"
 #include "recto/mesh/mesh_io.h"
-#include "recto/reconstruct/colmap_model.h"
 #include "recto/reconstruct/texture_atlas.h"
-#include "recto/reconstruct/visibility.h"
+#include "seen_mesh.h"
 
 namespace recto::cli {
 namespace fs = std::filesystem;
@@ -34,20 +33,13 @@ int textureMesh(const Args& args) {
   auto blend = args.integer("blend", 1, 16);
   if (!blend) return fail(blend.error());
   if (*blend) selection.blendCount = **blend;
-  auto mesh = mesh::readMesh(*meshPath);
-  if (!mesh) return fail(mesh.error());
-  if (auto s = mesh::validateMesh(*mesh); !s) return fail({ErrorCode::BadInput, *meshPath + ": " + s.error().message});
-  auto model = reconstruct::readColmapModel(*camerasPath);
-  if (!model) return fail(model.error());
-  if (model->cameras.empty()) return fail({ErrorCode::BadInput, *camerasPath + ": the model has no cameras"});
-
   const auto t0 = std::chrono::steady_clock::now();
   TerminalProgress progress(!args.flag("json"));
-  const Eigen::MatrixX3d N = reconstruct::normalsFacingCameras(mesh->V, mesh::vertexNormals(mesh->V, mesh->F), model->cameras);
-  auto visibility = reconstruct::computeVisibility(mesh->V, mesh->F, N, model->cameras, {}, progress.context());
-  if (!visibility) return fail(visibility.error());
-  auto views = reconstruct::selectViews(mesh->V, N, model->cameras, *visibility, selection);
-  if (!views) return fail(views.error());
+  auto seen = loadSeenMesh(*meshPath, *camerasPath, selection, progress.context());
+  if (!seen) return fail(seen.error());
+  const mesh::TriangleMesh* mesh = &seen->mesh;
+  const reconstruct::SparseModel* model = &seen->model;
+  const reconstruct::ViewSelection* views = &seen->views;
   auto atlas = reconstruct::buildTextureAtlas(mesh->V, mesh->F, model->cameras, *imagesPath, *views, options,
                                               progress.context());
   if (!atlas) return fail(atlas.error());
