@@ -34,6 +34,8 @@ $cli fsck "$book"
 
 echo
 echo "== sampling quality of A1r (true geometry and cameras of the synthetic side) =="
+echo "   (16 photographs of 1200 px cannot reach 300 DPI over a 300 mm sheet: expect 'fail';"
+echo "    the heat map build/demo/quality-A1r/dpi.png shows where close-ups would be needed)"
 $cli quality --mesh "$work/synth/truth/mesh.ply" --cameras "$work/synth/truth" --images "$work/synth/images" \
   --out "$work/quality-A1r"
 
