@@ -5,7 +5,7 @@ recto_add_module(cli
   PUBLIC_DEPS recto::db recto::quality
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
 # Command groups of modules that are built: src/<module>_command.cpp defines <module>Commands().
-foreach(module param synth)
+foreach(module param synth restore)
   if(TARGET recto_${module} AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${module}_command.cpp)
     target_sources(recto_cli PRIVATE src/${module}_command.cpp)
     target_link_libraries(recto_cli PRIVATE recto::${module})

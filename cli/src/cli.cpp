@@ -25,6 +25,9 @@ std::vector<Command> allCommands() {
 #ifdef RECTO_CLI_HAS_SYNTH
   for (auto& c : synthCommands()) all.push_back(std::move(c));
 #endif
+#ifdef RECTO_CLI_HAS_RESTORE
+  for (auto& c : restoreCommands()) all.push_back(std::move(c));
+#endif
   return all;
 }
 

@@ -32,6 +32,7 @@ std::vector<Command> qualityCommands();
 std::vector<Command> textureCommands();
 std::vector<Command> paramCommands();  // flatten (modules/param)
 std::vector<Command> synthCommands();  // synth (modules/synth)
+std::vector<Command> restoreCommands();  // restore (modules/restore)
 
 /// Prints "recto-cli: message" on stderr and returns the exit status for the error's code.
 int fail(const Error& error);
