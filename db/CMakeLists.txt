@@ -9,7 +9,7 @@ add_custom_command(
   COMMENT "Embedding catalogue migrations")
 
 recto_add_module(db
-  SOURCES src/sqlite.cpp src/records.cpp src/catalogue.cpp src/book_lock.cpp src/book.cpp
+  SOURCES src/sqlite.cpp src/records.cpp src/catalogue.cpp src/catalogue_processing.cpp src/book_lock.cpp src/book.cpp
           src/master_import.cpp src/fsck.cpp ${RECTO_MIGRATIONS_CPP}
   PUBLIC_DEPS recto::core recto::capture
   PRIVATE_DEPS SQLite::SQLite3 nlohmann_json::nlohmann_json)

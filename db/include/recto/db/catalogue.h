@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "recto/core/result.h"
+#include "recto/db/processing_records.h"
 #include "recto/db/records.h"
 #include "recto/db/sqlite.h"
 
@@ -58,6 +59,24 @@ class Catalogue {
   [[nodiscard]] std::vector<Event> events(const EventFilter& filter = {});
 
   [[nodiscard]] CatalogueSummary summary();
+
+  // Processing settings and results (catalogue_processing.cpp). Lists are newest first.
+  [[nodiscard]] BookSettings bookSettings();
+  /// BadInput for non-positive thresholds, a pass fraction outside (0, 1] or a
+  /// non-positive x-height.
+  Status setBookSettings(const BookSettings& settings);
+  /// Records a reconstruction and its camera poses in one transaction; returns its id.
+  RowId addReconstruction(ReconstructionRecord record, const std::vector<CameraPoseRecord>& poses);
+  [[nodiscard]] std::vector<ReconstructionRecord> reconstructions(RowId sideId);
+  [[nodiscard]] std::optional<ReconstructionRecord> reconstruction(RowId id);
+  [[nodiscard]] std::vector<CameraPoseRecord> cameraPoses(RowId reconstructionId);
+  RowId addQualityReport(QualityReportRecord record);
+  [[nodiscard]] std::vector<QualityReportRecord> qualityReports(RowId sideId);
+  /// Stores the next revision number of the side in `record.revision`.
+  RowId addConstraintRevision(ConstraintRevisionRecord& record);
+  [[nodiscard]] std::vector<ConstraintRevisionRecord> constraintRevisions(RowId sideId);
+  RowId addRestoration(RestorationRecord record);
+  [[nodiscard]] std::vector<RestorationRecord> restorations(RowId sideId);
 
   /// Calls `fn` after each committed change, on the thread that made it (GUI code must
   /// queue to its own thread); returns an id for unsubscribe. Callbacks run with the

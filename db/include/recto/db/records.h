@@ -33,6 +33,16 @@ struct BookInfo {
   std::string createdUtc;  ///< set by the catalogue
 };
 
+/// How processing treats this book's sides: quality thresholds (a side passes QA when
+/// qualityPassFraction of its area reaches qualityMinDpi; "ideal" at qualityIdealDpi) and the
+/// script's x-height to which restorations are scaled (nullopt = as detected).
+struct BookSettings {
+  double qualityMinDpi = 300.0;
+  double qualityIdealDpi = 600.0;
+  double qualityPassFraction = 0.95;
+  std::optional<double> nominalXHeightMm;
+};
+
 /// Damage grades 0 (none) to 3 (severe); gelatinisation 0 = none, 1–3 = G1–G3.
 struct DamageAssessment {
   int planarDistortion = 0;
@@ -137,7 +147,8 @@ struct CatalogueSummary {
 
 /// A change the catalogue committed, for models that mirror it.
 struct Change {
-  enum class Table { Book, Folio, Side, CaptureSession, Image, Event };
+  enum class Table { Book, Folio, Side, CaptureSession, Image, Event, Reconstruction, QualityReport,
+                     ConstraintRevision, Restoration };
   enum class Kind { Inserted, Updated, Deleted };
   Table table = Table::Book;
   Kind kind = Kind::Updated;
