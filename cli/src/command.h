@@ -30,6 +30,7 @@ std::vector<Command> fsckCommands();
 std::vector<Command> eventsCommands();
 std::vector<Command> qualityCommands();
 std::vector<Command> textureCommands();
+std::vector<Command> reconstructCommands();
 std::vector<Command> paramCommands();  // flatten (modules/param)
 std::vector<Command> synthCommands();  // synth (modules/synth)
 std::vector<Command> restoreCommands();  // restore (modules/restore)
@@ -44,17 +45,24 @@ int exitStatusFor(ErrorCode code);
 Result<std::unique_ptr<db::Book>> openBook(const Args& args, const std::string& command,
                                            bool positionalBook = false);
 
-/// A JobContext that draws a one-line progress bar on stderr when it is a terminal.
+/// A JobContext that draws a one-line progress bar on stderr when it is a terminal, and asks
+/// the work to stop on Ctrl+C or SIGTERM while it lives (the work then cleans up and returns
+/// Cancelled). One at a time.
 class TerminalProgress {
  public:
   explicit TerminalProgress(bool enabled);
   ~TerminalProgress();
+  TerminalProgress(const TerminalProgress&) = delete;
+  TerminalProgress& operator=(const TerminalProgress&) = delete;
   [[nodiscard]] const JobContext& context() const { return context_; }
 
  private:
   bool enabled_;
   bool drew_ = false;
+  StopToken stop_;
   JobContext context_;
+  void (*previousInterrupt_)(int) = nullptr;
+  void (*previousTerminate_)(int) = nullptr;
 };
 
 /// Prints a JSON value on stdout (pretty, one trailing newline).

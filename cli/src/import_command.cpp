@@ -1,7 +1,6 @@
 // recto-cli import
 #include <nlohmann/json.hpp>
 
-#include <csignal>
 #include <iostream>
 
 #include "command.h"
@@ -9,11 +8,6 @@
 
 namespace recto::cli {
 namespace {
-
-StopToken* gStop = nullptr;
-extern "C" void onInterrupt(int) {
-  if (gStop != nullptr) gStop->requestStop();
-}
 
 int importImages(const Args& args) {
   auto sideLabel = args.required("side");
@@ -46,15 +40,8 @@ int importImages(const Args& args) {
   if (!book) return fail(book.error());
 
   // Ctrl+C stops after the current file and keeps what was imported.
-  StopToken stop;
-  gStop = &stop;
-  std::signal(SIGINT, onInterrupt);
-  std::signal(SIGTERM, onInterrupt);
   TerminalProgress progress(!args.flag("json"));
   auto report = db::importMasters(**book, *sideLabel, *files, options, progress.context());
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
-  gStop = nullptr;
   if (!report) return fail(report.error());
 
   using Kind = db::ImportItem::Kind;

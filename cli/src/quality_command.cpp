@@ -74,7 +74,7 @@ int qualityOfMesh(const Args& args) {
     }
   }
 
-  const quality::DpiMaps maps = quality::computeDpiMaps(mesh->V, seen->normals, model->cameras, seen->visibility, seen->views, *mmPerUnit);
+  const quality::DpiMaps maps = quality::computeDpiMaps(mesh->V, seen->sheet.normals, model->cameras, seen->sheet.visibility, seen->sheet.views, *mmPerUnit);
   // Areas in mm² for the summary.
   const Eigen::MatrixX3d Vmm = mesh->V * *mmPerUnit;
   const quality::QualitySummary weighted = quality::summarise(Vmm, mesh->F, maps.dpi, maps.anisotropy, thresholds);
@@ -99,7 +99,7 @@ int qualityOfMesh(const Args& args) {
   if (auto s = mesh::writePly(out / "quality.ply", result); !s) return fail(s.error());
   quality::HeatMapOptions dpiScale;
   dpiScale.marks = {thresholds.minimumDpi, thresholds.idealDpi};
-  if (auto s = quality::writeHeatMap(out / "dpi.png", quality::renderHeatMap(mesh->V, mesh->F, seen->normals, maps.dpi, dpiScale)); !s) {
+  if (auto s = quality::writeHeatMap(out / "dpi.png", quality::renderHeatMap(mesh->V, mesh->F, seen->sheet.normals, maps.dpi, dpiScale)); !s) {
     return fail(s.error());
   }
   quality::HeatMapOptions anisotropyScale;
@@ -108,7 +108,7 @@ int qualityOfMesh(const Args& args) {
   anisotropyScale.marks = {2.0};
   anisotropyScale.unit = "";
   if (auto s = quality::writeHeatMap(out / "anisotropy.png",
-                                     quality::renderHeatMap(mesh->V, mesh->F, seen->normals, maps.anisotropy, anisotropyScale));
+                                     quality::renderHeatMap(mesh->V, mesh->F, seen->sheet.normals, maps.anisotropy, anisotropyScale));
       !s) {
     return fail(s.error());
   }

@@ -15,14 +15,9 @@ Result<SeenMesh> loadSeenMesh(const std::string& meshPath, const std::string& ca
   if (!model) return model.error();
   if (model->cameras.empty()) return Error{ErrorCode::BadInput, camerasPath + ": the model has no cameras"};
   seen.model = std::move(model).value();
-  seen.normals = reconstruct::normalsFacingCameras(seen.mesh.V, mesh::vertexNormals(seen.mesh.V, seen.mesh.F),
-                                                   seen.model.cameras);
-  auto visibility = reconstruct::computeVisibility(seen.mesh.V, seen.mesh.F, seen.normals, seen.model.cameras, {}, context);
-  if (!visibility) return visibility.error();
-  seen.visibility = std::move(visibility).value();
-  auto views = reconstruct::selectViews(seen.mesh.V, seen.normals, seen.model.cameras, seen.visibility, selection);
-  if (!views) return views.error();
-  seen.views = std::move(views).value();
+  auto sheet = reconstruct::seeSheet(seen.mesh.V, seen.mesh.F, seen.model.cameras, selection, context);
+  if (!sheet) return sheet.error();
+  seen.sheet = std::move(sheet).value();
   return seen;
 }
 

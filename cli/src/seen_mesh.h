@@ -7,17 +7,14 @@
 #include "recto/core/result.h"
 #include "recto/mesh/triangle_mesh.h"
 #include "recto/reconstruct/colmap_model.h"
-#include "recto/reconstruct/view_selection.h"
-#include "recto/reconstruct/visibility.h"
+#include "recto/reconstruct/sheet_texture.h"
 
 namespace recto::cli {
 
 struct SeenMesh {
   mesh::TriangleMesh mesh;
   reconstruct::SparseModel model;
-  Eigen::MatrixX3d normals;  ///< #V×3, facing the cameras
-  reconstruct::Visibility visibility;
-  reconstruct::ViewSelection views;
+  reconstruct::SeenSheet sheet;  ///< normals facing the cameras, visibility, view selection
 };
 
 /// Reads and validates the mesh and the model, then computes visibility and view selection.

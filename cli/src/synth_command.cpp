@@ -2,7 +2,6 @@
 #include <nlohmann/json.hpp>
 
 #include <charconv>
-#include <csignal>
 #include <iostream>
 
 #include "command.h"
@@ -10,11 +9,6 @@
 
 namespace recto::cli {
 namespace {
-
-StopToken* gSynthStop = nullptr;
-extern "C" void onSynthInterrupt(int) {
-  if (gSynthStop != nullptr) gSynthStop->requestStop();
-}
 
 int synth(const Args& args) {
   if (!args.positionals().empty()) return fail({ErrorCode::BadInput, "synth takes no positional arguments (use --out DIR)"});
@@ -55,19 +49,11 @@ int synth(const Args& args) {
   if (args.flag("no-bearings")) options.scene.ballBearings = false;
   if (auto s = options.Check(); !s) return fail(s.error());
 
-  StopToken stop;
-  gSynthStop = &stop;
-  std::signal(SIGINT, onSynthInterrupt);
-  std::signal(SIGTERM, onSynthInterrupt);
   Result<synth::SynthSummary> summary = Error{ErrorCode::Internal, "not run"};
   {
-    TerminalProgress progress(!args.flag("json"));
-    JobContext context([&progress](double f, std::string_view stage) { progress.context().progress(f, stage); }, &stop);
-    summary = synth::synthesizeFolio(options, *out, context);
+    TerminalProgress progress(!args.flag("json"));  // Ctrl+C stops the render and removes partial files
+    summary = synth::synthesizeFolio(options, *out, progress.context());
   }
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
-  gSynthStop = nullptr;
   if (!summary) return fail(summary.error());
   const synth::SynthSummary& s = *summary;
   if (args.flag("json")) {

@@ -5,13 +5,10 @@
 #include <iostream>
 
 #include "command.h"
-#include "recto/capture/image_thumbnail.h"
-#include "recto/mesh/mesh_io.h"
-#include "recto/reconstruct/texture_atlas.h"
+#include "recto/reconstruct/sheet_texture.h"
 #include "seen_mesh.h"
 
 namespace recto::cli {
-namespace fs = std::filesystem;
 namespace {
 
 int textureMesh(const Args& args) {
@@ -37,39 +34,24 @@ int textureMesh(const Args& args) {
   TerminalProgress progress(!args.flag("json"));
   auto seen = loadSeenMesh(*meshPath, *camerasPath, selection, progress.context());
   if (!seen) return fail(seen.error());
-  const mesh::TriangleMesh* mesh = &seen->mesh;
-  const reconstruct::SparseModel* model = &seen->model;
-  const reconstruct::ViewSelection* views = &seen->views;
-  auto atlas = reconstruct::buildTextureAtlas(mesh->V, mesh->F, model->cameras, *imagesPath, *views, options,
-                                              progress.context());
-  if (!atlas) return fail(atlas.error());
+  auto written = reconstruct::textureSheet(seen->mesh, seen->model.cameras, seen->sheet, *imagesPath, *outPath,
+                                           options, progress.context());
+  if (!written) return fail(written.error());
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-
-  const fs::path out = *outPath;
-  std::error_code ec;
-  fs::create_directories(out, ec);
-  if (ec) return fail({ErrorCode::Io, "cannot create " + out.string() + ": " + ec.message()});
-  mesh::TriangleMesh textured;
-  textured.V = mesh->V;
-  textured.F = mesh->F;
-  textured.TC = atlas->TC;
-  textured.FTC = atlas->FTC;
-  textured.texture = "folio.png";
-  if (auto s = capture::writeRgbImage(out / "folio.png", {atlas->width, atlas->height, atlas->rgb}); !s) return fail(s.error());
-  if (auto s = mesh::writeObj(out / "folio.obj", textured); !s) return fail(s.error());
-  Eigen::Index unseen = 0;
-  for (Eigen::Index v = 0; v < views->cameras.rows(); ++v) unseen += views->best(v) < 0;
-  const nlohmann::json report = {{"faces", mesh->F.rows()},
-                                 {"atlas", {atlas->width, atlas->height}},
-                                 {"texels_per_mm", atlas->texelsPerMm},
-                                 {"unseen_vertices", unseen},
+  const Eigen::Index faces = seen->mesh.F.rows();
+  const nlohmann::json report = {{"faces", faces},
+                                 {"atlas", {written->atlasWidth, written->atlasHeight}},
+                                 {"texels_per_mm", written->texelsPerMm},
+                                 {"unseen_vertices", written->unseenVertices},
+                                 {"obj", written->obj.string()},
+                                 {"provenance", written->provenance.string()},
                                  {"seconds", seconds}};
   if (args.flag("json")) {
     printJson(report.dump(2));
   } else {
-    std::cout << "textured " << mesh->F.rows() << " triangles: atlas " << atlas->width << "×" << atlas->height << " at "
-              << int(atlas->texelsPerMm * 25.4) << " DPI, " << unseen << " vertices unseen, " << seconds << " s; wrote "
-              << (out / "folio.obj").string() << "\n";
+    std::cout << "textured " << faces << " triangles: atlas " << written->atlasWidth << "×" << written->atlasHeight
+              << " at " << int(written->texelsPerMm * 25.4) << " DPI, " << written->unseenVertices
+              << " vertices unseen, " << seconds << " s; wrote " << written->obj.string() << "\n";
   }
   return kExitOk;
 }
@@ -83,7 +65,7 @@ std::vector<Command> textureCommands() {
        {{"mesh", true, "FILE: mesh (.ply, .obj, .off) in the cameras' frame (mm)"},
         {"cameras", true, "DIR: COLMAP model folder (cameras and images, .txt or .bin)"},
         {"images", true, "DIR: the photographs the cameras name"},
-        {"out", true, "DIR: where folio.obj, folio.mtl and folio.png go"},
+        {"out", true, "DIR: where texture/folio.obj (+ .mtl, .png, .ply) and provenance/views.ply go"},
         {"max-dpi", true, "D: highest texture resolution (default 600)"},
         {"blend", true, "K: photographs blended per point (default 3)"}},
        textureMesh},

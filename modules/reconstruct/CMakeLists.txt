@@ -1,6 +1,6 @@
 find_package(embree 3 REQUIRED)
 recto_add_module(reconstruct
   SOURCES src/camera.cpp src/colmap_model.cpp src/colmap_sfm.cpp src/visibility.cpp src/view_selection.cpp
-          src/camera_sampling.cpp src/texture_atlas.cpp
+          src/camera_sampling.cpp src/texture_atlas.cpp src/sheet_texture.cpp
   PUBLIC_DEPS recto::mesh recto::capture Eigen3::Eigen
   PRIVATE_DEPS embree OpenMP::OpenMP_CXX OpenImageIO::OpenImageIO)

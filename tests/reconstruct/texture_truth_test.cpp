@@ -49,9 +49,9 @@ void textureSyntheticFolio(const fs::path& dir, int images, int width, int trian
                                           (dir / "tex").string(), "--json"});
   ASSERT_EQ(texture.exitCode, 0) << texture.err;
   auto truthMesh = std::make_shared<mesh::TriangleMesh>(mesh::readPly(set / "truth" / "mesh.ply").value());
-  auto textured = std::make_shared<mesh::TriangleMesh>(mesh::readObj(dir / "tex" / "folio.obj").value());
+  auto textured = std::make_shared<mesh::TriangleMesh>(mesh::readObj(dir / "tex" / "texture" / "folio.obj").value());
   ASSERT_EQ(textured->F, truthMesh->F);
-  auto atlas = std::make_shared<capture::RgbImage>(capture::readThumbnail(dir / "tex" / "folio.png", 100000).value());
+  auto atlas = std::make_shared<capture::RgbImage>(capture::readThumbnail(dir / "tex" / "texture" / "folio.png", 100000).value());
   const auto page = nlohmann::json::parse(recto::test::readFile(set / "truth" / "page.json"));
   // Compare like with like: the page brought down to the resolution the photographs really
   // sample it at (the truth's median DPI), which is all a texture made from them can hold.

@@ -72,6 +72,35 @@ int countImages(const fs::path& folder) {
 
 }  // namespace
 
+Result<std::string> colmapVersion(const std::string& executable, const fs::path& logFile) {
+  ChildProcessOptions child;
+  child.program = executable;
+  child.arguments = {"-h"};
+  child.environment["QT_QPA_PLATFORM"] = "offscreen";
+  child.logFile = logFile;
+  std::vector<std::string> lines;
+  auto result = runChildProcess(child, [&](std::string_view line) { if (lines.size() < 2) lines.emplace_back(line); },
+                                JobContext::none());
+  if (!result) {
+    if (result.error().code == ErrorCode::NotFound) {
+      return Error{ErrorCode::NotFound, "COLMAP is not available (" + result.error().message +
+                                            "); install the Debian package colmap"};
+    }
+    return result.error();
+  }
+  if (lines.empty() || lines[0].rfind("COLMAP", 0) != 0) {
+    return Error{ErrorCode::Internal, executable + " -h did not print a COLMAP version; see " + logFile.string()};
+  }
+  std::string version = lines[0];
+  if (auto dash = version.find(" -- "); dash != std::string::npos) version.resize(dash);
+  if (lines.size() > 1) {
+    std::string detail = lines[1];
+    detail.erase(0, detail.find_first_not_of(' '));
+    version += " " + detail;
+  }
+  return version;
+}
+
 Status SfmOptions::Check() const {
   if (colmapExecutable.empty()) return Error{ErrorCode::BadInput, "SfmOptions.colmapExecutable is empty"};
   if (exhaustiveLimit < 2) return Error{ErrorCode::BadInput, "SfmOptions.exhaustiveLimit must be at least 2"};

@@ -30,6 +30,10 @@ class JobContext {
   void progress(double fraction, std::string_view stage) const;
   [[nodiscard]] bool stopRequested() const { return stop_ != nullptr && stop_->stopRequested(); }
 
+  /// A context for one step of a longer job: the step's fractions [0, 1] are reported as
+  /// [from, to] of this job; it stops when this one does. Must not outlive this context's stop token.
+  [[nodiscard]] JobContext slice(double from, double to) const;
+
   /// A context that does nothing and never stops.
   static JobContext& none();
 

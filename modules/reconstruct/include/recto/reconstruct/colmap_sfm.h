@@ -55,4 +55,8 @@ struct SfmResult {
 Result<SfmResult> runColmapSfm(const std::filesystem::path& imageFolder, const std::filesystem::path& runFolder,
                                const SfmOptions& options, const JobContext& context);
 
+/// COLMAP's version line ("COLMAP 3.8 (Commit Unknown … without CUDA)"), from `colmap -h`,
+/// with its output appended to `logFile`. NotFound when colmap cannot be started.
+Result<std::string> colmapVersion(const std::string& executable, const std::filesystem::path& logFile);
+
 }  // namespace recto::reconstruct
