@@ -119,6 +119,7 @@ int main(int argc, char** argv) {
   std::printf("|%s|%s|%s|%s|%s|%s|\n", std::string(36, '-').c_str(), std::string(10, '-').c_str(),
               std::string(12, '-').c_str(), std::string(12, '-').c_str(), std::string(10, '-').c_str(),
               std::string(24, '-').c_str());
+  std::vector<std::string> notes;  // printed under the table
   auto want = [&](const char* key) { return only.empty() || std::string(key).find(only) != std::string::npos; };
   std::vector<int> sizes{50000};
   if (large) sizes.push_back(500000);
@@ -205,31 +206,70 @@ int main(int argc, char** argv) {
       for (int i = 0; i < 25; ++i) c.sameV.back().push_back({2 * (r * n + 2 + i * (n - 4) / 25), Eigen::Vector3d(0.3, 0.3, 0.4)});
     }
     c.pinned.push_back({{2 * ((rows / 2) * n + n / 2), Eigen::Vector3d(0.3, 0.3, 0.4)}, Eigen::Vector2d(n / 2.0, rows / 2.0)});
-    std::vector<double> cold, warm;
-    int iterations = 0, flipped = 0;
-    for (int run = 0; run < runs; ++run) {
-      param::InjectiveSolver solver;
-      auto start = Clock::now();
-      if (!solver.analyze(m.V, m.F, c)) return 1;
-      auto r = solver.solve(targets);
-      if (!r) {
-        std::fprintf(stderr, "bench_param: injective failed: %s\n", r.error().message.c_str());
-        return 1;
-      }
-      cold.push_back(std::chrono::duration<double>(Clock::now() - start).count());
-      iterations = r->report.iterations;
-      flipped = r->linearFlipped;
-      param::FlatConstraints moved = c;
-      moved.pinned[0].uv += Eigen::Vector2d(0.7, 0.4);
-      start = Clock::now();
-      if (!solver.setConstraints(moved)) return 1;
-      auto w = solver.solveFrom(r->uv, targets);
-      if (!w) return 1;
-      warm.push_back(std::chrono::duration<double>(Clock::now() - start).count());
+    // Two target sets: the smooth one above (the linear solve is flip-free, the barrier stays
+    // inactive), and the same with a reflected disc (u mirrored about the disc's centre line,
+    // a fifth of the sheet's height across) so that the linear solve folds that region and the
+    // barrier path (flip-free start, barrier Newton, line search) does the work.
+    std::vector<Eigen::Matrix2d> reflected = targets;
+    const Eigen::Matrix2d mirror = Eigen::Vector2d(-1, 1).asDiagonal();
+    const Eigen::RowVector2d disc(n / 3.0, rows / 2.0);
+    for (int t = 0; t < faces; ++t) {
+      const Eigen::RowVector2d centroid =
+          (flat.row(m.F(t, 0)) + flat.row(m.F(t, 1)) + flat.row(m.F(t, 2))).leftCols<2>() / 3.0;
+      if ((centroid - disc).norm() < rows / 10.0) reflected[std::size_t(t)] = mirror * targets[std::size_t(t)];
     }
-    row("injective inversion, cold", faces, median(cold), 0, "<= 0.5");
-    row("injective re-solve, pin moved (warm)", faces, median(warm), 0, "<= 0.050");
-    std::printf("\n(injective cold: %d Newton iterations; the linear solve folded %d triangles)\n", iterations, flipped);
+    struct Case {
+      const char* cold;
+      const char* warm;
+      const std::vector<Eigen::Matrix2d>* targets;
+    };
+    for (const Case& k : {Case{"injective inversion, cold", "injective re-solve, pin moved (warm)", &targets},
+                          Case{"injective, reflected disc, cold", "injective, reflected disc, warm", &reflected}}) {
+      std::vector<double> cold, warm;
+      int iterations = 0, warmIterations = 0, flipped = 0, substeps = 0;
+      std::string failure;
+      for (int run = 0; run < runs; ++run) {
+        param::InjectiveSolver solver;
+        auto start = Clock::now();
+        if (!solver.analyze(m.V, m.F, c)) return 1;
+        auto r = solver.solve(*k.targets);
+        if (!r) {
+          // A refusal is the solver's documented answer (never a folded map): report it and
+          // how long it took, and go on with the table.
+          cold.push_back(std::chrono::duration<double>(Clock::now() - start).count());
+          failure = r.error().message;
+          break;
+        }
+        cold.push_back(std::chrono::duration<double>(Clock::now() - start).count());
+        iterations = r->report.iterations;
+        flipped = r->linearFlipped;
+        substeps = r->substeps;
+        param::FlatConstraints moved = c;
+        moved.pinned[0].uv += Eigen::Vector2d(0.7, 0.4);
+        start = Clock::now();
+        if (!solver.setConstraints(moved)) return 1;
+        auto w = solver.solveFrom(r->uv, *k.targets);
+        if (!w) {
+          std::fprintf(stderr, "bench_param: injective warm failed: %s\n", w.error().message.c_str());
+          return 1;
+        }
+        warm.push_back(std::chrono::duration<double>(Clock::now() - start).count());
+        warmIterations = w->report.iterations;
+      }
+      if (!failure.empty()) {
+        row(k.cold, faces, median(cold), 0, "FAILED (see notes)");
+        notes.push_back(std::string(k.cold) + ": the solver refused: " + failure);
+        continue;
+      }
+      row(k.cold, faces, median(cold), 0, "<= 0.5");
+      row(k.warm, faces, median(warm), 0, "<= 0.050");
+      notes.push_back(std::string(k.cold) + ": " + std::to_string(iterations) + " Newton iterations, " +
+                      std::to_string(substeps) + " constraint sub-steps, the linear solve folded " +
+                      std::to_string(flipped) + " triangles; warm: " + std::to_string(warmIterations) +
+                      " Newton iterations");
+    }
   }
+  std::printf("\n");
+  for (const std::string& note : notes) std::printf("(%s)\n", note.c_str());
   return 0;
 }

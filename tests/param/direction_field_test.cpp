@@ -50,6 +50,35 @@ TEST(DirectionField, RotatesConsistentlyAcrossABentStrip) {
   }
 }
 
+TEST(DirectionField, CrossFieldTreatsQuarterTurnsAsTheSameDirection) {
+  // Symmetry 4: constraints d and d turned by 90° (and 180°, 270°) describe one cross field,
+  // so the smoothest field is that cross everywhere, with unit magnitude (z⁴ is the same
+  // complex number on every constrained face) — the solve reuses one factorization for two
+  // constraint sets.
+  const mesh::TriangleMesh grid = test::planarGrid(18, 12, 1.0, 0.25);
+  DirectionFieldOptions options;
+  options.symmetry = 4;
+  DirectionFieldSolver solver(options);
+  const std::vector<int> faces{5, 120, 301};
+  ASSERT_TRUE(solver.analyze(grid.V, grid.F, faces));
+  for (double base : {0.3, -1.1}) {
+    Eigen::MatrixX3d dirs(3, 3);
+    for (int i = 0; i < 3; ++i) {
+      const double a = base + i * M_PI / 2;
+      dirs.row(i) << std::cos(a), std::sin(a), 0;
+    }
+    auto r = solver.solve(dirs);
+    ASSERT_TRUE(r) << r.error().message;
+    for (Eigen::Index f = 0; f < grid.F.rows(); ++f) {
+      const double angle = std::atan2(r->directions(f, 1), r->directions(f, 0));
+      const double turns = (angle - base) / (M_PI / 2);  // an integer for a member of the cross
+      EXPECT_LT(std::abs(turns - std::round(turns)), 1e-9) << f;
+      EXPECT_NEAR(r->magnitude(f), 1.0, 1e-9) << f;
+      EXPECT_NEAR(r->directions(f, 2), 0.0, 1e-12) << f;
+    }
+  }
+}
+
 TEST(DirectionField, ErrorsAreClear) {
   const mesh::TriangleMesh grid = test::planarGrid(4, 4);
   Eigen::MatrixX3d normal(1, 3);

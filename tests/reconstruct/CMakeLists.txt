@@ -11,3 +11,8 @@ if(TARGET recto_synth)
   set_tests_properties(reconstruct_texture_truth_slow PROPERTIES TIMEOUT 1800 LABELS "reconstruct;slow"
     ENVIRONMENT "RECTO_SLOW_TESTS=1;RECTO_SHARED_DATA=${RECTO_SHARED_DATA_DIR};RECTO_CLI=$<TARGET_FILE:recto-cli>")
 endif()
+recto_add_test(reconstruct_dense_stereo_test SOURCES dense_stereo_test.cpp DEPS recto::reconstruct LABELS reconstruct)
+if(TARGET recto_synth)
+  recto_add_test(reconstruct_dense_truth_test SOURCES dense_truth_test.cpp DEPS recto::reconstruct recto::synth
+                 LABELS reconstruct)
+endif()

@@ -23,9 +23,9 @@ struct DirectionFieldSolver::Impl {
   std::vector<int> constrained;
   std::vector<int> index;  // face → free index, or -(constrained index) − 1
   int freeCount = 0;
-  detail::SpMat A;         // 2·free square (real form of the Hermitian energy), lower triangle
-  detail::SpMat B;         // 2·free × 2·constrained coupling
-  detail::SparseCholesky chol;
+  detail::SpMatC A;        // free square Hermitian energy (complex z = x + i y per face), lower triangle
+  detail::SpMatC B;        // free × constrained coupling
+  detail::ComplexSparseCholesky chol;
 };
 
 DirectionFieldSolver::DirectionFieldSolver(DirectionFieldOptions options) : impl_(std::make_unique<Impl>()) {
@@ -72,49 +72,42 @@ Status DirectionFieldSolver::analyze(const Eigen::MatrixX3d& V, const Eigen::Mat
     }
   }
   const auto edgeCount = Eigen::Index(info.edgeV0.size());
-  std::vector<Eigen::Triplet<double, int>> ta, tb;
-  ta.reserve(std::size_t(edgeCount) * 10 + 2 * std::size_t(m.freeCount));
+  // The energy Σ_e w_e |z_g − r_e z_f|² is Hermitian in one complex unknown per face: a
+  // #free×#free complex system has the fill of the face graph, a quarter of the nonzeros and
+  // half the factorization work of its real 2×2-block form.
+  using Complex = std::complex<double>;
+  std::vector<Eigen::Triplet<Complex, int>> ta, tb;
+  ta.reserve(std::size_t(edgeCount) * 3 + std::size_t(m.freeCount));
   const int n = m.options.symmetry;
   for (std::size_t e = 0; e < std::size_t(edgeCount); ++e) {
     const int f = info.edgeF0[e], g = info.edgeF1[e];
     if (g < 0) continue;
     const Eigen::Vector3d edge = V.row(info.edgeV1[e]) - V.row(info.edgeV0[e]);
-    std::complex<double> ef(edge.dot(m.frames.e1.row(f)), edge.dot(m.frames.e2.row(f)));
-    std::complex<double> eg(edge.dot(m.frames.e1.row(g)), edge.dot(m.frames.e2.row(g)));
+    Complex ef(edge.dot(m.frames.e1.row(f)), edge.dot(m.frames.e2.row(f)));
+    Complex eg(edge.dot(m.frames.e1.row(g)), edge.dot(m.frames.e2.row(g)));
     ef /= std::abs(ef);
     eg /= std::abs(eg);
     // z_g = r z_f carries a vector of f's frame to g's keeping its angle with the shared edge.
-    const std::complex<double> r = std::pow(eg * std::conj(ef), n);
+    const Complex r = std::pow(eg * std::conj(ef), n);
     const double w = edge.squaredNorm() / (m.frames.area(f) + m.frames.area(g));
     const int i = m.index[std::size_t(f)], j = m.index[std::size_t(g)];
-    // Real 2×2 blocks: diag w·I, (g,f) −w·R(r), (f,g) −w·R(r)ᵀ.
-    const double c = r.real(), s = r.imag();
-    const double R[2][2] = {{c, -s}, {s, c}};
-    auto diag = [&](int k) {
-      ta.emplace_back(2 * k, 2 * k, w);
-      ta.emplace_back(2 * k + 1, 2 * k + 1, w);
-    };
-    if (i >= 0) diag(i);
-    if (j >= 0) diag(j);
-    for (int a = 0; a < 2; ++a) {
-      for (int b = 0; b < 2; ++b) {
-        const double gf = -w * R[a][b];  // row g·a, column f·b
-        if (i >= 0 && j >= 0) {
-          const int row = 2 * j + a, col = 2 * i + b;
-          if (row >= col) ta.emplace_back(row, col, gf); else ta.emplace_back(col, row, gf);
-        } else if (j >= 0) {
-          tb.emplace_back(2 * j + a, 2 * (-i - 1) + b, gf);
-        } else if (i >= 0) {
-          tb.emplace_back(2 * i + b, 2 * (-j - 1) + a, gf);
-        }
-      }
+    // H(f,f) += w, H(g,g) += w, H(g,f) = −w r, H(f,g) = −w r̄.
+    if (i >= 0) ta.emplace_back(i, i, Complex(w, 0));
+    if (j >= 0) ta.emplace_back(j, j, Complex(w, 0));
+    const Complex gf = -w * r;
+    if (i >= 0 && j >= 0) {
+      if (j > i) ta.emplace_back(j, i, gf); else ta.emplace_back(i, j, std::conj(gf));
+    } else if (j >= 0) {
+      tb.emplace_back(j, -i - 1, gf);
+    } else if (i >= 0) {
+      tb.emplace_back(i, -j - 1, std::conj(gf));
     }
   }
-  for (int k = 0; k < 2 * m.freeCount; ++k) ta.emplace_back(k, k, 0.0);
-  m.A.resize(2 * m.freeCount, 2 * m.freeCount);
+  for (int k = 0; k < m.freeCount; ++k) ta.emplace_back(k, k, Complex(0, 0));
+  m.A.resize(m.freeCount, m.freeCount);
   m.A.setFromTriplets(ta.begin(), ta.end());
   m.A.makeCompressed();
-  m.B.resize(2 * m.freeCount, 2 * Eigen::Index(constrainedFaces.size()));
+  m.B.resize(m.freeCount, Eigen::Index(constrainedFaces.size()));
   m.B.setFromTriplets(tb.begin(), tb.end());
   if (m.freeCount > 0) {
     if (auto s = m.chol.compute(m.A); !s) {
@@ -133,7 +126,7 @@ Result<DirectionFieldResult> DirectionFieldSolver::solve(const Eigen::MatrixX3d&
   }
   const auto start = std::chrono::steady_clock::now();
   const int n = m.options.symmetry;
-  Eigen::VectorXd c(2 * Eigen::Index(m.constrained.size()));
+  Eigen::VectorXcd c(Eigen::Index(m.constrained.size()));
   for (std::size_t i = 0; i < m.constrained.size(); ++i) {
     const int f = m.constrained[i];
     const Eigen::Vector3d d = directions.row(Eigen::Index(i));
@@ -142,17 +135,15 @@ Result<DirectionFieldResult> DirectionFieldSolver::solve(const Eigen::MatrixX3d&
       return Error{ErrorCode::BadInput, "the direction on face " + std::to_string(f) +
                                             " is not finite or not tangent to the face"};
     }
-    z = std::pow(z / std::abs(z), n);
-    c(2 * Eigen::Index(i)) = z.real();
-    c(2 * Eigen::Index(i) + 1) = z.imag();
+    c(Eigen::Index(i)) = std::pow(z / std::abs(z), n);
   }
-  Eigen::VectorXd x;
+  Eigen::VectorXcd x;
   DirectionFieldResult r;
   if (m.freeCount > 0) {
-    const Eigen::VectorXd rhs = -(m.B * c);
+    const Eigen::VectorXcd rhs = -(m.B * c);
     x = m.chol.solve(rhs);
     const double bn = rhs.norm();
-    const Eigen::VectorXd res = m.A.selfadjointView<Eigen::Lower>() * x - rhs;
+    const Eigen::VectorXcd res = m.A.selfadjointView<Eigen::Lower>() * x - rhs;
     r.report.residual = bn > 0 ? res.norm() / bn : res.norm();
   }
   const int nf = int(m.index.size());
@@ -160,8 +151,7 @@ Result<DirectionFieldResult> DirectionFieldSolver::solve(const Eigen::MatrixX3d&
   r.magnitude.resize(nf);
   for (int f = 0; f < nf; ++f) {
     const int i = m.index[std::size_t(f)];
-    const std::complex<double> z = i >= 0 ? std::complex<double>(x(2 * i), x(2 * i + 1))
-                                          : std::complex<double>(c(2 * (-i - 1)), c(2 * (-i - 1) + 1));
+    const std::complex<double> z = i >= 0 ? x(i) : c(-i - 1);
     r.magnitude(f) = std::abs(z);
     const double angle = std::arg(z) / n;
     r.directions.row(f) = std::cos(angle) * m.frames.e1.row(f) + std::sin(angle) * m.frames.e2.row(f);

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <complex>
 
 #include "mesh_checks.h"
 #include "recto/mesh/topology.h"
@@ -72,76 +73,69 @@ Result<LscmResult> lscm(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, co
   }
   context.progress(0.0, "LSCM: assembling");
 
-  // Unknowns: (u_i, v_i) interleaved; pinned vertices and vertices used by no face are not unknowns.
-  std::vector<int> index(std::size_t(2 * nv), -1);
+  // Complex unknowns z_i = u_i + i v_i; pinned vertices and vertices used by no face are not
+  // unknowns. Both Cauchy–Riemann residuals of a triangle are the real and imaginary parts of
+  // Σ_k (g_x,k + i g_y,k) z_k, so the energy is zᴴ M z with M Hermitian #V×#V: half the size
+  // of the real 2#V system and half its factorization work.
+  std::vector<int> index(std::size_t(nv), -1);
   std::vector<char> used(std::size_t(nv), 0);
   for (Eigen::Index i = 0; i < F.size(); ++i) used[std::size_t(F.data()[i])] = 1;
   int unknowns = 0;
   for (int v = 0; v < nv; ++v) {
     if (!used[std::size_t(v)] || v == result.pinned[0] || v == result.pinned[1]) continue;
-    index[std::size_t(2 * v)] = unknowns++;
-    index[std::size_t(2 * v + 1)] = unknowns++;
+    index[std::size_t(v)] = unknowns++;
   }
-  Eigen::VectorXd known = Eigen::VectorXd::Zero(2 * nv);
-  for (int p = 0; p < 2; ++p) {
-    known(2 * result.pinned[std::size_t(p)]) = pinUv(p, 0);
-    known(2 * result.pinned[std::size_t(p)] + 1) = pinUv(p, 1);
-  }
+  using Complex = std::complex<double>;
+  std::vector<Complex> known(std::size_t(nv), Complex(0, 0));
+  for (int p = 0; p < 2; ++p) known[std::size_t(result.pinned[std::size_t(p)])] = Complex(pinUv(p, 0), pinUv(p, 1));
 
   const TriangleFrames frames = triangleFrames(V, F);
-  std::vector<Eigen::Triplet<double, int>> trip;
-  trip.reserve(std::size_t(F.rows()) * 21);
-  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(unknowns);
+  std::vector<Eigen::Triplet<Complex, int>> trip;
+  trip.reserve(std::size_t(F.rows()) * 6);
+  Eigen::VectorXcd rhs = Eigen::VectorXcd::Zero(unknowns);
   for (Eigen::Index t = 0; t < F.rows(); ++t) {
-    // Two Cauchy–Riemann residuals, each over (u0, v0, u1, v1, u2, v2), weighted by sqrt(area).
-    Eigen::Matrix<double, 2, 6> R;
+    Complex w[3];
+    int var[3];
     for (int k = 0; k < 3; ++k) {
-      const double gx = frames.gradient(t, k), gy = frames.gradient(t, 3 + k);
-      R(0, 2 * k) = gx;
-      R(0, 2 * k + 1) = -gy;
-      R(1, 2 * k) = gy;
-      R(1, 2 * k + 1) = gx;
+      w[k] = Complex(frames.gradient(t, k), frames.gradient(t, 3 + k));
+      var[k] = index[std::size_t(F(t, k))];
     }
-    const Eigen::Matrix<double, 6, 6> Q = frames.area(t) * R.transpose() * R;
-    int var[6];
-    for (int k = 0; k < 3; ++k) {
-      var[2 * k] = 2 * F(t, k);
-      var[2 * k + 1] = 2 * F(t, k) + 1;
-    }
-    for (int a = 0; a < 6; ++a) {
-      const int ia = index[std::size_t(var[a])];
-      if (ia < 0) continue;
-      for (int b = 0; b < 6; ++b) {
-        const int ib = index[std::size_t(var[b])];
-        if (ib < 0) {
-          rhs(ia) -= Q(a, b) * known(var[b]);
-        } else if (ia >= ib) {
-          trip.emplace_back(ia, ib, Q(a, b));
+    const double area = frames.area(t);
+    for (int a = 0; a < 3; ++a) {
+      if (var[a] < 0) continue;
+      for (int b = 0; b < 3; ++b) {
+        const Complex q = area * std::conj(w[a]) * w[b];  // M(a, b)
+        if (var[b] < 0) {
+          rhs(var[a]) -= q * known[std::size_t(F(t, b))];
+        } else if (var[a] > var[b]) {
+          trip.emplace_back(var[a], var[b], q);
+        } else if (var[a] == var[b]) {
+          trip.emplace_back(var[a], var[a], Complex(area * std::norm(w[a]), 0.0));  // exactly real
         }
       }
     }
   }
-  detail::SpMat A(unknowns, unknowns);
+  detail::SpMatC A(unknowns, unknowns);
   A.setFromTriplets(trip.begin(), trip.end());
   A.makeCompressed();
   if (context.stopRequested()) return Error{ErrorCode::Cancelled, "LSCM cancelled"};
   context.progress(0.3, "LSCM: factorizing");
-  detail::SparseCholesky chol;
+  detail::ComplexSparseCholesky chol;
   if (auto s = chol.compute(A); !s) {
     return Error{ErrorCode::BadInput, "LSCM system is singular: the mesh may have flat-folded or disconnected parts"};
   }
-  const Eigen::VectorXd x = chol.solve(rhs);
+  const Eigen::VectorXcd x = chol.solve(rhs);
   if (!x.allFinite()) return Error{ErrorCode::Internal, "LSCM produced non-finite positions"};
   const double bnorm = rhs.norm();
-  Eigen::VectorXd Ax = A.selfadjointView<Eigen::Lower>() * x;
+  const Eigen::VectorXcd Ax = A.selfadjointView<Eigen::Lower>() * x;
   result.report.residual = bnorm > 0 ? (Ax - rhs).norm() / bnorm : 0.0;
 
   result.uv.setZero(nv, 2);
   for (int v = 0; v < nv; ++v) {
-    for (int c = 0; c < 2; ++c) {
-      const int i = index[std::size_t(2 * v + c)];
-      result.uv(v, c) = i >= 0 ? x(i) : known(2 * v + c);
-    }
+    const int i = index[std::size_t(v)];
+    const Complex z = i >= 0 ? x(i) : known[std::size_t(v)];
+    result.uv(v, 0) = z.real();
+    result.uv(v, 1) = z.imag();
   }
   if (options.boundary == LscmBoundary::Free) {
     // Natural boundary: the pins only fixed the similarity; restore the surface's scale.

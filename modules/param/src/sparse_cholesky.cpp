@@ -1,27 +1,38 @@
 #include "sparse_cholesky.h"
 
+#include <algorithm>
+
 #include <Eigen/CholmodSupport>
 
 namespace recto::param::detail {
 
-struct SparseCholesky::Impl {
-  Eigen::CholmodDecomposition<SpMat, Eigen::Lower> chol;
+template <typename Scalar>
+struct BasicSparseCholesky<Scalar>::Impl {
+  Eigen::CholmodDecomposition<Matrix, Eigen::Lower> chol;
   Impl() {
     // Failures come back as Status; CHOLMOD must not print to the user's terminal.
     chol.cholmod().print = 0;
     chol.cholmod().error_handler = nullptr;
     // Meshes give 2D-like fill where the simplicial factorization avoids the BLAS calls (and
-    // the BLAS's thread pool) that dominate supernodal factorizations of this size here.
+    // the BLAS's thread pool) that dominate supernodal factorizations of this size here:
+    // measured with Debian's ATLAS, the complex LSCM system of a 50k-triangle sheet factorizes
+    // in about half the time simplicially (and with AMD: nested dissection saves a third of the
+    // numeric work but costs ten times AMD's analysis, which one-shot solves pay).
     chol.setMode(Eigen::CholmodSimplicialLLt);
   }
 };
 
-SparseCholesky::SparseCholesky() : impl_(std::make_unique<Impl>()) {}
-SparseCholesky::~SparseCholesky() = default;
-SparseCholesky::SparseCholesky(SparseCholesky&&) noexcept = default;
-SparseCholesky& SparseCholesky::operator=(SparseCholesky&&) noexcept = default;
+template <typename Scalar>
+BasicSparseCholesky<Scalar>::BasicSparseCholesky() : impl_(std::make_unique<Impl>()) {}
+template <typename Scalar>
+BasicSparseCholesky<Scalar>::~BasicSparseCholesky() = default;
+template <typename Scalar>
+BasicSparseCholesky<Scalar>::BasicSparseCholesky(BasicSparseCholesky&&) noexcept = default;
+template <typename Scalar>
+BasicSparseCholesky<Scalar>& BasicSparseCholesky<Scalar>::operator=(BasicSparseCholesky&&) noexcept = default;
 
-void SparseCholesky::analyze(const SpMat& A) {
+template <typename Scalar>
+void BasicSparseCholesky<Scalar>::analyze(const Matrix& A) {
   RECTO_CHECK(A.rows() == A.cols() && A.isCompressed(), "SparseCholesky needs a square compressed matrix");
   impl_->chol.analyzePattern(A);
   outer_.assign(A.outerIndexPtr(), A.outerIndexPtr() + A.outerSize() + 1);
@@ -30,7 +41,8 @@ void SparseCholesky::analyze(const SpMat& A) {
   ++analyzeCount_;
 }
 
-bool SparseCholesky::samePattern(const SpMat& A) const {
+template <typename Scalar>
+bool BasicSparseCholesky<Scalar>::samePattern(const Matrix& A) const {
   if (!analyzed_ || !A.isCompressed() || A.outerSize() + 1 != Eigen::Index(outer_.size()) ||
       A.nonZeros() != Eigen::Index(inner_.size())) {
     return false;
@@ -39,7 +51,8 @@ bool SparseCholesky::samePattern(const SpMat& A) const {
          std::equal(inner_.begin(), inner_.end(), A.innerIndexPtr());
 }
 
-Status SparseCholesky::factorize(const SpMat& A) {
+template <typename Scalar>
+Status BasicSparseCholesky<Scalar>::factorize(const Matrix& A) {
   RECTO_CHECK(analyzed_, "SparseCholesky::factorize before analyze");
   impl_->chol.factorize(A);
   if (impl_->chol.info() != Eigen::Success) {
@@ -48,13 +61,23 @@ Status SparseCholesky::factorize(const SpMat& A) {
   return {};
 }
 
-Status SparseCholesky::compute(const SpMat& A) {
+template <typename Scalar>
+Status BasicSparseCholesky<Scalar>::compute(const Matrix& A) {
   if (!samePattern(A)) analyze(A);
   return factorize(A);
 }
 
-Eigen::VectorXd SparseCholesky::solve(const Eigen::VectorXd& b) const { return impl_->chol.solve(b); }
-Eigen::MatrixXd SparseCholesky::solve(const Eigen::MatrixXd& b) const { return impl_->chol.solve(b); }
+template <typename Scalar>
+typename BasicSparseCholesky<Scalar>::Vector BasicSparseCholesky<Scalar>::solve(const Vector& b) const {
+  return impl_->chol.solve(b);
+}
+template <typename Scalar>
+typename BasicSparseCholesky<Scalar>::DenseMatrix BasicSparseCholesky<Scalar>::solve(const DenseMatrix& b) const {
+  return impl_->chol.solve(b);
+}
+
+template class BasicSparseCholesky<double>;
+template class BasicSparseCholesky<std::complex<double>>;
 
 SpMat lowerTriangle(const SpMat& A) {
   SpMat L = A.triangularView<Eigen::Lower>();

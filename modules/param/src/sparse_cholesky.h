@@ -1,6 +1,9 @@
 #pragma once
 // SparseCholesky: CHOLMOD (through Eigen's CholmodSupport) with the analyse-once /
-// refactor-many split. Only the lower triangle of the matrix is read.
+// refactor-many split. Only the lower triangle of the matrix is read. Real symmetric systems
+// (SparseCholesky) and complex Hermitian ones (ComplexSparseCholesky: conformal maps and
+// direction fields, whose energies are |Σ c_k z_k|² in complex unknowns z = u + i v).
+#include <complex>
 #include <memory>
 #include <vector>
 
@@ -12,29 +15,35 @@
 namespace recto::param::detail {
 
 using SpMat = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
+using SpMatC = Eigen::SparseMatrix<std::complex<double>, Eigen::ColMajor, int>;
 
-class SparseCholesky {
+template <typename Scalar>
+class BasicSparseCholesky {
  public:
-  SparseCholesky();
-  ~SparseCholesky();
-  SparseCholesky(SparseCholesky&&) noexcept;
-  SparseCholesky& operator=(SparseCholesky&&) noexcept;
+  using Matrix = Eigen::SparseMatrix<Scalar, Eigen::ColMajor, int>;
+  using Vector = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
+  using DenseMatrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
+
+  BasicSparseCholesky();
+  ~BasicSparseCholesky();
+  BasicSparseCholesky(BasicSparseCholesky&&) noexcept;
+  BasicSparseCholesky& operator=(BasicSparseCholesky&&) noexcept;
 
   /// Symbolic analysis (fill-reducing ordering, elimination tree) of A's pattern.
-  void analyze(const SpMat& A);
+  void analyze(const Matrix& A);
   /// Numeric factorization; A must have the analysed pattern. BadInput when A is not
   /// positive definite (a singular or indefinite system).
-  Status factorize(const SpMat& A);
+  Status factorize(const Matrix& A);
   /// analyze() when A's pattern differs from the analysed one, then factorize().
-  Status compute(const SpMat& A);
+  Status compute(const Matrix& A);
   [[nodiscard]] bool analyzed() const { return analyzed_; }
   /// Whether A has exactly the analysed pattern.
-  [[nodiscard]] bool samePattern(const SpMat& A) const;
+  [[nodiscard]] bool samePattern(const Matrix& A) const;
   /// How many times the symbolic analysis ran (for tests of pattern reuse).
   [[nodiscard]] int analyzeCount() const { return analyzeCount_; }
 
-  [[nodiscard]] Eigen::VectorXd solve(const Eigen::VectorXd& b) const;
-  [[nodiscard]] Eigen::MatrixXd solve(const Eigen::MatrixXd& b) const;
+  [[nodiscard]] Vector solve(const Vector& b) const;
+  [[nodiscard]] DenseMatrix solve(const DenseMatrix& b) const;
 
  private:
   struct Impl;
@@ -43,6 +52,12 @@ class SparseCholesky {
   bool analyzed_ = false;
   int analyzeCount_ = 0;
 };
+
+using SparseCholesky = BasicSparseCholesky<double>;
+using ComplexSparseCholesky = BasicSparseCholesky<std::complex<double>>;
+
+extern template class BasicSparseCholesky<double>;
+extern template class BasicSparseCholesky<std::complex<double>>;
 
 /// Lower triangle (row ≥ column) of a symmetric matrix.
 SpMat lowerTriangle(const SpMat& A);

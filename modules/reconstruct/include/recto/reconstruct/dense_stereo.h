@@ -1,0 +1,96 @@
+#pragma once
+/// Recto's CPU multi-view stereo (issue 5, step 2): for each registered photograph a depth and
+/// normal map by PatchMatch stereo (Bleyer et al. 2011, "PatchMatch Stereo"; multi-view with
+/// red-black propagation after Galliani et al. 2015, "Gipuma", and Xu & Tao 2019, "ACMH"),
+/// filtered by geometric consistency across views and fused into an oriented, coloured point
+/// cloud. Debian's COLMAP has no CUDA and so no patch_match_stereo; this replaces it.
+///
+/// Pipeline: the photographs are downscaled to `maxImageSize` and undistorted to pinhole images
+/// through the camera model (camera.h); each reference image gets `neighbourViews` source views
+/// (dense_views.h); PatchMatch finds per pixel the plane (depth, normal) that maximises the
+/// photometric NCC, warped by the plane's homography, over the best two source views; a pixel
+/// survives when enough source depth maps agree with it; survivors are back-projected, averaged
+/// with the source points that agree, and merged on a voxel grid of one pixel footprint.
+#include <cstdint>
+#include <filesystem>
+
+#include <Eigen/Core>
+
+#include "recto/core/job_context.h"
+#include "recto/core/result.h"
+#include "recto/reconstruct/colmap_model.h"
+
+namespace recto::reconstruct {
+
+/// Options of denseStereo. Pixels and angles refer to the downscaled stereo images.
+struct DenseOptions {
+  /// Longest image side used for stereo, pixels (default 800, COLMAP's "max_image_size"):
+  /// photographs are downscaled to it, never enlarged. Sets the point spacing (one per pixel
+  /// footprint) and, roughly quadratically, the time.
+  int maxImageSize = 800;
+  /// Half size of the NCC window, pixels (default 4: a 9×9 window).
+  int windowRadius = 4;
+  /// Window sampled every `windowStep` pixels (default 2: 5×5 samples of the 9×9 window), which
+  /// keeps the window's support at a quarter of the cost, as Gipuma does.
+  int windowStep = 2;
+  /// PatchMatch iterations, each a red and a black half-sweep (default 4).
+  int iterations = 4;
+  /// Source views per reference image (default 4).
+  int neighbourViews = 4;
+  /// Views whose rays meet the reference's at less than this angle, degrees, add no depth
+  /// information and are not chosen as sources (default 3).
+  double minTriangulationAngleDeg = 3;
+  /// Source costs averaged per hypothesis: the best `bestViews` of the source views (default 2),
+  /// so a view that is occluded or sees a highlight does not spoil a good match.
+  int bestViews = 2;
+  /// Pixels whose final matching cost (1 − NCC, 0…2) is above this are dropped (default 0.5).
+  double maxMatchingCost = 0.5;
+  /// Geometric consistency: source depth maps that must agree with a pixel (default 2).
+  int minConsistentViews = 2;
+  /// Agreement: relative depth difference (default 0.01), normal angle in degrees (default 10),
+  /// forward-backward reprojection error in stereo pixels (default 1).
+  double maxDepthRelError = 0.01, maxNormalAngleDeg = 10, maxReprojPx = 1.0;
+  /// Fusion voxel edge as a multiple of the median pixel footprint (default 1): one fused point
+  /// per footprint of surface.
+  double voxelFootprints = 1.0;
+  /// Worker threads (default 0: all cores).
+  int threads = 0;
+  /// Seed of the random initialisation and refinement; the result does not depend on `threads`.
+  std::uint64_t seed = 1;
+  [[nodiscard]] Status Check() const;
+};
+
+/// Times and counts of one denseStereo run, for benchmarks and logs.
+struct DenseStats {
+  double loadSeconds = 0;     ///< reading, downscaling and undistorting the images
+  double stereoSeconds = 0;   ///< PatchMatch over all reference images
+  double fusionSeconds = 0;   ///< consistency filtering and fusion
+  int stereoWidth = 0, stereoHeight = 0;  ///< size of the first stereo image, pixels
+  std::int64_t depthPixels = 0;       ///< pixels with a depth after the photometric test
+  std::int64_t consistentPixels = 0;  ///< pixels that passed geometric consistency
+  double voxelSize = 0;               ///< fusion voxel edge, model units
+};
+
+/// An oriented, coloured point cloud, in the model's units and frame.
+struct DenseCloud {
+  Eigen::MatrixX3d points;   ///< #P×3 positions
+  Eigen::MatrixX3d normals;  ///< #P×3 unit normals, facing the cameras that saw the point
+  Eigen::Matrix<std::uint8_t, Eigen::Dynamic, 3> colours;  ///< #P×3 RGB
+  Eigen::VectorXi views;     ///< #P number of views that agreed on the point (reference included)
+  DenseStats stats;
+};
+
+/// Dense reconstruction of `model` (cameras with their images in `imageFolder`, named by
+/// Camera::imageName; the model's sparse points, when there are any, set each image's depth
+/// range and neighbours). BadInput with the reason for a model with fewer than two cameras, an
+/// image that cannot be read or whose aspect ratio does not match its camera, or no view pairs
+/// with enough baseline; Cancelled on a stop request (checked per image and iteration).
+/// Progress per reference image ("dense stereo"), then "dense fusion".
+Result<DenseCloud> denseStereo(const SparseModel& model, const std::filesystem::path& imageFolder,
+                               const DenseOptions& options, const JobContext& context = JobContext::none());
+
+/// Writes the cloud as a binary PLY with x y z nx ny nz red green blue views (what COLMAP's
+/// poisson_mesher reads), through a temporary file and a rename.
+Status writeDenseCloudPly(const std::filesystem::path& path, const DenseCloud& cloud);
+
+}  // namespace recto::reconstruct

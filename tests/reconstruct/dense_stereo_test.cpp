@@ -1,0 +1,235 @@
+// Dense stereo on analytic scenes: a randomly textured plane seen by four pinhole cameras must
+// come back at the plane's depth with the plane's normal; neighbour views follow the documented
+// baseline rule; bad input gives a clear Status.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "plane_scene.h"
+#include "recto/capture/image_thumbnail.h"
+#include "recto/mesh/mesh_io.h"
+#include "recto/reconstruct/dense_stereo.h"
+#include "recto/reconstruct/dense_views.h"
+#include "test_support.h"
+
+namespace recto::reconstruct {
+namespace {
+namespace fs = std::filesystem;
+
+// Value noise on a 3 mm lattice, smoothly interpolated: texture at every scale a 1.5 mm
+// pixel can resolve, with no repetition.
+double planeTexture(double x, double y) {
+  auto lattice = [](long i, long j) {
+    std::uint64_t h = std::uint64_t(i) * 0x9E3779B97F4A7C15ull ^ (std::uint64_t(j) + 0x632BE59BD9B4E019ull) * 0xBF58476D1CE4E5B9ull;
+    h ^= h >> 29;
+    h *= 0x94D049BB133111EBull;
+    h ^= h >> 32;
+    return double(h % 1000) / 1000.0;
+  };
+  const double u = x / 3.0, v = y / 3.0;
+  const long i = long(std::floor(u)), j = long(std::floor(v));
+  auto smooth = [](double t) { return t * t * (3 - 2 * t); };
+  const double a = smooth(u - double(i)), b = smooth(v - double(j));
+  const double top = lattice(i, j) + a * (lattice(i + 1, j) - lattice(i, j));
+  const double bottom = lattice(i, j + 1) + a * (lattice(i + 1, j + 1) - lattice(i, j + 1));
+  return 30 + 195 * (top + b * (bottom - top));
+}
+
+// Renders the plane z = 0 (infinite, textured) into `camera`'s image, 3×3 samples per pixel.
+void renderPlane(const Camera& camera, const fs::path& path) {
+  const Intrinsics& k = camera.intrinsics;
+  capture::RgbImage image;
+  image.width = k.width;
+  image.height = k.height;
+  image.pixels.resize(std::size_t(k.width) * k.height * 3);
+  const Eigen::Matrix3d Rt = camera.R().transpose();
+  const Eigen::Vector3d c = camera.centre();
+  for (int j = 0; j < k.height; ++j) {
+    for (int i = 0; i < k.width; ++i) {
+      double sum = 0;
+      for (int sy = 0; sy < 3; ++sy) {
+        for (int sx = 0; sx < 3; ++sx) {
+          const double x = i + (sx + 0.5) / 3, y = j + (sy + 0.5) / 3;
+          const Eigen::Vector3d d = Rt * Eigen::Vector3d((x - k.params[1]) / k.params[0], (y - k.params[2]) / k.params[0], 1);
+          const Eigen::Vector3d p = c + (-c.z() / d.z()) * d;
+          sum += planeTexture(p.x(), p.y());
+        }
+      }
+      const auto v = std::uint8_t(std::lround(sum / 9));
+      for (int ch = 0; ch < 3; ++ch) image.pixels[(std::size_t(j) * k.width + i) * 3 + ch] = v;
+    }
+  }
+  ASSERT_TRUE(capture::writeRgbImage(path, image).isOk());
+}
+
+// Four cameras 600 mm above the plane, 8–12° apart, looking at the origin.
+SparseModel planeModel() {
+  SparseModel model;
+  const std::vector<Eigen::Vector3d> centres = {{-60, -40, 600}, {70, -50, 590}, {-50, 70, 610}, {60, 60, 600}};
+  for (std::size_t i = 0; i < centres.size(); ++i) {
+    model.cameras.push_back(test::lookAt(centres[i], Eigen::Vector3d(0, 0, 0), 400, 320, 240, int(i) + 1));
+  }
+  return model;
+}
+
+TEST(DenseStereo, TexturedPlaneComesBackAtItsDepthAndNormal) {
+  recto::test::TempDir dir;
+  const SparseModel model = planeModel();
+  for (const Camera& c : model.cameras) {
+    renderPlane(c, dir / c.imageName);
+    if (HasFatalFailure()) return;
+  }
+  DenseOptions options;
+  options.neighbourViews = 3;
+  auto cloud = denseStereo(model, dir.path(), options);
+  ASSERT_TRUE(cloud.isOk()) << cloud.error().message;
+  const Eigen::Index n = cloud->points.rows();
+  // Each camera sees about 480 × 360 mm of the plane at 1.5 mm per pixel; the fused points,
+  // one per voxel of that size, must cover most of what two cameras share.
+  EXPECT_GT(n, 20000);
+  ASSERT_GT(n, 0);
+  std::vector<double> heights, angles;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    heights.push_back(std::abs(cloud->points(i, 2)));
+    angles.push_back(std::acos(std::clamp(cloud->normals(i, 2), -1.0, 1.0)) * 180 / std::numbers::pi);
+    EXPECT_GE(cloud->views(i), 1 + options.minConsistentViews);
+  }
+  std::sort(heights.begin(), heights.end());
+  std::sort(angles.begin(), angles.end());
+  const double median = heights[heights.size() / 2], p95 = heights[heights.size() * 95 / 100];
+  const double medianAngle = angles[angles.size() / 2];
+  std::cout << n << " points; |z| median " << median << " mm, 95% " << p95 << " mm; normal median " << medianAngle
+            << "°, voxel " << cloud->stats.voxelSize << " mm\n";
+  // Pixel footprint 1.5 mm; a 1/10-pixel depth error at this baseline (about 10°) is about 1 mm
+  // of depth, and fusion averages several views.
+  EXPECT_LT(median, 0.3);
+  EXPECT_LT(p95, 1.5);
+  EXPECT_LT(medianAngle, 5.0);
+}
+
+TEST(DenseStereo, PlyRoundTripKeepsPointsNormalsColoursAndViews) {
+  recto::test::TempDir dir;
+  DenseCloud cloud;
+  cloud.points = Eigen::MatrixX3d::Random(5, 3);
+  cloud.normals = Eigen::MatrixX3d::Zero(5, 3);
+  cloud.normals.col(2).setOnes();
+  cloud.colours = Eigen::Matrix<std::uint8_t, Eigen::Dynamic, 3>::Constant(5, 3, 200);
+  cloud.views = Eigen::VectorXi::LinSpaced(5, 3, 7);
+  ASSERT_TRUE(writeDenseCloudPly(dir / "dense.ply", cloud).isOk());
+  auto back = mesh::readPly(dir / "dense.ply");
+  ASSERT_TRUE(back.isOk()) << back.error().message;
+  ASSERT_EQ(back->V.rows(), 5);
+  EXPECT_TRUE(back->V.isApprox(cloud.points, 1e-6));
+  EXPECT_TRUE(back->N.isApprox(cloud.normals, 1e-6));
+  EXPECT_EQ(back->C, cloud.colours);
+  EXPECT_TRUE(back->vertexScalars.at("views").isApprox(cloud.views.cast<double>()));
+}
+
+TEST(DenseViews, SourcesFollowTheBaselineRuleAndDepthComesFromTheGeometry) {
+  SparseModel model;
+  const Eigen::Vector3d target(0, 0, 0);
+  model.cameras.push_back(test::lookAt({0, 0, 600}, target, 500, 400, 300, 1));
+  model.cameras.push_back(test::lookAt({10, 0, 600}, target, 500, 400, 300, 2));   // 1°: too narrow
+  model.cameras.push_back(test::lookAt({60, 0, 600}, target, 500, 400, 300, 3));   // 5.7°: half weight
+  model.cameras.push_back(test::lookAt({300, 0, 600}, target, 500, 400, 300, 4));  // 26.6°: full weight
+  model.cameras.push_back(test::lookAt({2000, 0, 600}, Eigen::Vector3d(4000, 0, 600), 500, 400, 300, 5));  // looks away
+  auto plans = planDenseViews(model, 3, 3.0);
+  ASSERT_EQ(plans.size(), 5u);
+  EXPECT_EQ(plans[0].sources, (std::vector<int>{3, 2}));
+  // Without sparse points the depth is where the axes meet (600 mm), searched at 0.5…1.5 times.
+  EXPECT_NEAR(plans[0].minDepth, 300, 1e-6);
+  EXPECT_NEAR(plans[0].maxDepth, 900, 1e-6);
+  EXPECT_TRUE(plans[4].sources.empty());
+
+  // With sparse points on the plane z = 0 the range brackets their depths.
+  for (int i = -10; i <= 10; ++i) {
+    for (int j = -10; j <= 10; ++j) {
+      SparsePoint p;
+      p.position = Eigen::Vector3d(20.0 * i, 20.0 * j, 0);
+      model.points.push_back(p);
+    }
+  }
+  plans = planDenseViews(model, 3, 3.0);
+  EXPECT_NEAR(plans[0].minDepth, 600 / 1.25, 1e-6);
+  EXPECT_NEAR(plans[0].maxDepth, 600 * 1.25, 1e-6);
+  EXPECT_EQ(plans[0].sources, (std::vector<int>{3, 2}));
+}
+
+class DenseStereoBadInput : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    model_ = planeModel();
+    for (const Camera& c : model_.cameras) recto::test::writePhoto(dir_ / c.imageName, 320, 240, std::uint32_t(c.imageId));
+  }
+  recto::test::TempDir dir_;
+  SparseModel model_;
+};
+
+TEST_F(DenseStereoBadInput, UnreadableOrMissingImageIsBadInputNamingTheFile) {
+  recto::test::writeFile(dir_ / "cam2.png", "not an image");
+  auto result = denseStereo(model_, dir_.path(), DenseOptions{});
+  ASSERT_FALSE(result.isOk());
+  EXPECT_EQ(result.error().code, ErrorCode::BadInput);
+  EXPECT_NE(result.error().message.find("cam2.png"), std::string::npos) << result.error().message;
+
+  fs::remove(dir_ / "cam2.png");
+  result = denseStereo(model_, dir_.path(), DenseOptions{});
+  ASSERT_FALSE(result.isOk());
+  EXPECT_EQ(result.error().code, ErrorCode::BadInput);
+  EXPECT_NE(result.error().message.find("cam2.png"), std::string::npos) << result.error().message;
+}
+
+TEST_F(DenseStereoBadInput, ImageWithTheWrongAspectRatioIsBadInput) {
+  recto::test::writePhoto(dir_ / "cam3.png", 320, 320, 3);
+  auto result = denseStereo(model_, dir_.path(), DenseOptions{});
+  ASSERT_FALSE(result.isOk());
+  EXPECT_EQ(result.error().code, ErrorCode::BadInput);
+  EXPECT_NE(result.error().message.find("aspect"), std::string::npos) << result.error().message;
+}
+
+TEST_F(DenseStereoBadInput, FewerThanTwoCamerasIsBadInput) {
+  model_.cameras.resize(1);
+  auto result = denseStereo(model_, dir_.path(), DenseOptions{});
+  ASSERT_FALSE(result.isOk());
+  EXPECT_EQ(result.error().code, ErrorCode::BadInput);
+}
+
+TEST_F(DenseStereoBadInput, BadOptionsAreRejected) {
+  DenseOptions options;
+  options.windowStep = 9;
+  EXPECT_FALSE(options.Check().isOk());
+  auto result = denseStereo(model_, dir_.path(), options);
+  ASSERT_FALSE(result.isOk());
+  EXPECT_EQ(result.error().code, ErrorCode::BadInput);
+  options = DenseOptions{};
+  options.minConsistentViews = 5;  // more than the 4 source views
+  EXPECT_FALSE(options.Check().isOk());
+  EXPECT_TRUE(DenseOptions{}.Check().isOk());
+}
+
+TEST_F(DenseStereoBadInput, StopRequestCancelsBeforeAndDuringStereo) {
+  StopToken stop;
+  stop.requestStop();
+  auto result = denseStereo(model_, dir_.path(), DenseOptions{}, JobContext({}, &stop));
+  ASSERT_FALSE(result.isOk());
+  EXPECT_EQ(result.error().code, ErrorCode::Cancelled);
+
+  // A stop asked for once stereo has begun ends it between iterations.
+  StopToken late;
+  int stereoReports = 0;
+  JobContext context(
+      [&](double, std::string_view stage) {
+        if (stage == "dense stereo" && ++stereoReports == 2) late.requestStop();
+      },
+      &late);
+  result = denseStereo(model_, dir_.path(), DenseOptions{}, context);
+  ASSERT_FALSE(result.isOk());
+  EXPECT_EQ(result.error().code, ErrorCode::Cancelled);
+  EXPECT_EQ(stereoReports, 2);
+}
+
+}  // namespace
+}  // namespace recto::reconstruct
