@@ -32,6 +32,7 @@ set(RECTO_SHARED_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data" CACHE PAT
 
 add_subdirectory(modules)
 add_subdirectory(db)
+add_subdirectory(modules/jobs)  # book-level jobs, on db and the algorithm modules
 add_subdirectory(cli)
 if(RECTO_BUILD_GUI)
   add_subdirectory(ui)

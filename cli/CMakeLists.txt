@@ -2,7 +2,8 @@
 recto_add_module(cli
   SOURCES src/cli.cpp src/args.cpp src/output.cpp src/book_commands.cpp src/folio_commands.cpp
           src/import_command.cpp src/fsck_command.cpp src/events_command.cpp src/quality_command.cpp src/texture_command.cpp src/seen_mesh.cpp
-  PUBLIC_DEPS recto::db recto::quality
+          src/reconstruct_command.cpp
+  PUBLIC_DEPS recto::db recto::quality recto::jobs
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
 # Command groups of modules that are built: src/<module>_command.cpp defines <module>Commands().
 foreach(module param synth restore)

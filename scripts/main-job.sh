@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # The main job: installs what Recto needs, builds it, creates a demo book, synthesises a damaged
-# folio with ground truth (recto-cli synth: photographs of a crumpled, fire-shrunk sheet on a
-# velvet table), imports its photographs as side A1r's masters, imports a real photograph set
-# (Sceaux castle from ../shared/data, when present) into A2r, verifies the book, checks the
-# sampling resolution of the synthetic side against the archival thresholds and prints the
-# catalogue summary.
+# folio with ground truth (recto-cli synth: 24 photographs of a crumpled, fire-shrunk sheet on a
+# velvet table), imports them as side A1r's masters, imports a real photograph set (Sceaux
+# castle from ../shared/data, when present) into A2r, reconstructs A1r (COLMAP, colour-checker
+# scale, CPU dense stereo, Poisson, clean-up, texture), writes its QA report and prints the
+# pass/fail line, restores it from its own reconstruction with automatic constraints, verifies
+# the book and prints the catalogue summary.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -16,7 +17,7 @@ rm -rf "$work"
 mkdir -p "$work"
 
 echo "== synthetic folio (crumpled, seed 1) =="
-$cli synth --preset crumpled --seed 1 --images 16 --width 1200 --triangles 30000 --out "$work/synth"
+$cli synth --preset crumpled --seed 1 --out "$work/synth"
 
 book="$work/demo.recto"
 $cli book create "$book" --title "Demo book" --institution "Recto" --shelfmark "DEMO/1"
@@ -33,15 +34,22 @@ fi
 $cli fsck "$book"
 
 echo
-echo "== sampling quality of A1r (true geometry and cameras of the synthetic side) =="
-echo "   (16 photographs of 1200 px cannot reach 300 DPI over a 300 mm sheet: expect 'fail';"
-echo "    the heat map build/demo/quality-A1r/dpi.png shows where close-ups would be needed)"
-$cli quality --mesh "$work/synth/truth/mesh.ply" --cameras "$work/synth/truth" --images "$work/synth/images" \
-  --out "$work/quality-A1r"
+echo "== reconstruction of A1r from its 24 photographs =="
+$cli reconstruct --book "$book" --side A1r
+
+echo
+echo "== QA of A1r's reconstruction =="
+$cli quality --book "$book" --side A1r
+
+echo
+echo "== restoration of A1r (automatic constraints from its own reconstruction) =="
+$cli restore --book "$book" --side A1r --auto --normalise-colour
 
 echo
 $cli book info "$book"
 echo
 $cli side list --book "$book"
 echo
-$cli events "$book" --limit 6
+$cli quality --book "$book" --all
+echo
+$cli events "$book" --limit 12

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <functional>
 #include <string>
 #include <vector>
@@ -225,11 +226,13 @@ int main(int argc, char** argv) {
     };
     for (const Case& k : {Case{"injective inversion, cold", "injective re-solve, pin moved (warm)", &targets},
                           Case{"injective, reflected disc, cold", "injective, reflected disc, warm", &reflected}}) {
-      std::vector<double> cold, warm;
+      std::vector<double> cold, warm, coldCpu, warmCpu;  // wall and process CPU seconds
+      auto cpuSeconds = [] { return double(std::clock()) / CLOCKS_PER_SEC; };
       int iterations = 0, warmIterations = 0, flipped = 0, substeps = 0;
       std::string failure;
       for (int run = 0; run < runs; ++run) {
         param::InjectiveSolver solver;
+        double cpu = cpuSeconds();
         auto start = Clock::now();
         if (!solver.analyze(m.V, m.F, c)) return 1;
         auto r = solver.solve(*k.targets);
@@ -241,11 +244,13 @@ int main(int argc, char** argv) {
           break;
         }
         cold.push_back(std::chrono::duration<double>(Clock::now() - start).count());
+        coldCpu.push_back(cpuSeconds() - cpu);
         iterations = r->report.iterations;
         flipped = r->linearFlipped;
         substeps = r->substeps;
         param::FlatConstraints moved = c;
         moved.pinned[0].uv += Eigen::Vector2d(0.7, 0.4);
+        cpu = cpuSeconds();
         start = Clock::now();
         if (!solver.setConstraints(moved)) return 1;
         auto w = solver.solveFrom(r->uv, *k.targets);
@@ -254,6 +259,7 @@ int main(int argc, char** argv) {
           return 1;
         }
         warm.push_back(std::chrono::duration<double>(Clock::now() - start).count());
+        warmCpu.push_back(cpuSeconds() - cpu);
         warmIterations = w->report.iterations;
       }
       if (!failure.empty()) {
@@ -266,7 +272,8 @@ int main(int argc, char** argv) {
       notes.push_back(std::string(k.cold) + ": " + std::to_string(iterations) + " Newton iterations, " +
                       std::to_string(substeps) + " constraint sub-steps, the linear solve folded " +
                       std::to_string(flipped) + " triangles; warm: " + std::to_string(warmIterations) +
-                      " Newton iterations");
+                      " Newton iterations; CPU medians: cold " + std::to_string(median(coldCpu)) + " s, warm " +
+                      std::to_string(median(warmCpu)) + " s");
     }
   }
   std::printf("\n");

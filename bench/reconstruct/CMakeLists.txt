@@ -4,3 +4,8 @@ add_executable(bench_dense dense_bench.cpp)
 target_include_directories(bench_dense PRIVATE ${PROJECT_SOURCE_DIR}/tests/reconstruct)
 target_link_libraries(bench_dense PRIVATE recto::reconstruct)
 recto_target_defaults(bench_dense)
+# Issue 5's accuracy figures for a finished run against its synthetic folio's truth.
+add_executable(bench_reconstruct_eval reconstruct_eval.cpp)
+target_include_directories(bench_reconstruct_eval PRIVATE ${PROJECT_SOURCE_DIR}/tests/reconstruct)
+target_link_libraries(bench_reconstruct_eval PRIVATE recto::reconstruct)
+recto_target_defaults(bench_reconstruct_eval)

@@ -15,7 +15,7 @@ namespace {
 
 std::vector<Command> allCommands() {
   std::vector<Command> all;
-  for (auto group : {bookCommands, folioCommands, importCommands, fsckCommands, eventsCommands, qualityCommands, textureCommands}) {
+  for (auto group : {bookCommands, folioCommands, importCommands, fsckCommands, eventsCommands, qualityCommands, textureCommands, reconstructCommands}) {
     auto commands = group();
     all.insert(all.end(), commands.begin(), commands.end());
   }

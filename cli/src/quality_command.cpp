@@ -3,33 +3,18 @@
 
 #include <iostream>
 
+#include <iomanip>
+
 #include "command.h"
 #include "recto/core/durable_file.h"
-#include "recto/mesh/mesh_io.h"
-#include "recto/quality/effective_dpi.h"
-#include "recto/quality/heat_map.h"
-#include "recto/quality/quality_report.h"
+#include "recto/core/version.h"
+#include "recto/jobs/quality_job.h"
+#include "recto/quality/quality_files.h"
 #include "seen_mesh.h"
 
 namespace recto::cli {
 namespace fs = std::filesystem;
 namespace {
-
-nlohmann::json histogramJson(const quality::Histogram& h) { return {{"edges", h.edges}, {"area_mm2", h.weights}}; }
-
-nlohmann::json summaryJson(const quality::QualitySummary& s, const quality::QualityThresholds& t) {
-  return {{"area_mm2", s.areaMm2},
-          {"unseen_area_mm2", s.unseenAreaMm2},
-          {"fraction_at_minimum", s.fractionAtMinimum},
-          {"fraction_at_ideal", s.fractionAtIdeal},
-          {"percentile5_dpi", s.percentile5Dpi},
-          {"median_dpi", s.medianDpi},
-          {"median_anisotropy", s.medianAnisotropy},
-          {"verdict", quality::toString(s.verdict)},
-          {"thresholds", {{"minimum_dpi", t.minimumDpi}, {"ideal_dpi", t.idealDpi}, {"pass_area_fraction", t.passAreaFraction}}},
-          {"dpi_histogram", histogramJson(s.dpiHistogram)},
-          {"anisotropy_histogram", histogramJson(s.anisotropyHistogram)}};
-}
 
 Result<double> positiveNumber(const Args& args, const std::string& name, double fallback) {
   auto v = args.value(name);
@@ -41,6 +26,12 @@ Result<double> positiveNumber(const Args& args, const std::string& name, double 
   } catch (const std::exception&) {
   }
   return Error{ErrorCode::BadInput, "--" + name + " must be a positive number, not \"" + *v + "\""};
+}
+
+void printVerdict(const quality::QualitySummary& s, const quality::QualityThresholds& t) {
+  std::cout << "quality: " << quality::toString(s.verdict) << " — " << int(s.fractionAtMinimum * 1000) / 10.0
+            << " % of the area at ≥ " << t.minimumDpi << " DPI, " << int(s.fractionAtIdeal * 1000) / 10.0 << " % at ≥ "
+            << t.idealDpi << " DPI, 5th percentile " << int(s.percentile5Dpi) << " DPI\n";
 }
 
 int qualityOfMesh(const Args& args) {
@@ -64,7 +55,6 @@ int qualityOfMesh(const Args& args) {
   TerminalProgress progress(!args.flag("json"));
   auto seen = loadSeenMesh(*meshPath, *camerasPath, {}, progress.context());
   if (!seen) return fail(seen.error());
-  const mesh::TriangleMesh* mesh = &seen->mesh;
   const reconstruct::SparseModel* model = &seen->model;
   if (auto images = args.value("images")) {
     for (const auto& c : model->cameras) {
@@ -74,76 +64,117 @@ int qualityOfMesh(const Args& args) {
     }
   }
 
-  const quality::DpiMaps maps = quality::computeDpiMaps(mesh->V, seen->sheet.normals, model->cameras, seen->sheet.visibility, seen->sheet.views, *mmPerUnit);
-  // Areas in mm² for the summary.
-  const Eigen::MatrixX3d Vmm = mesh->V * *mmPerUnit;
-  const quality::QualitySummary weighted = quality::summarise(Vmm, mesh->F, maps.dpi, maps.anisotropy, thresholds);
-  const quality::QualitySummary sharpest = quality::summarise(Vmm, mesh->F, maps.bestDpi, maps.bestAnisotropy, thresholds);
-
+  quality::ReportHeader header;
+  header.subject = *meshPath;
+  header.source = *meshPath;
+  header.agent = agentString();
+  auto files = quality::writeQualityFiles(seen->mesh, seen->model, seen->sheet, *mmPerUnit, thresholds, header, *outPath);
+  if (!files) return fail(files.error());
+  const quality::QualitySummary& weighted = files->weighted;
   const fs::path out = *outPath;
-  std::error_code ec;
-  fs::create_directories(out, ec);
-  if (ec) return fail({ErrorCode::Io, "cannot create " + out.string() + ": " + ec.message()});
-  mesh::TriangleMesh result;
-  result.V = mesh->V;
-  result.F = mesh->F;
-  result.vertexScalars["dpi"] = maps.dpi;
-  result.vertexScalars["anisotropy"] = maps.anisotropy;
-  result.vertexScalars["best_dpi"] = maps.bestDpi;
-  // COLMAP image id of the most-weighted camera (0 = unseen), as synth's dpi.ply names it.
-  Eigen::VectorXd bestImage = Eigen::VectorXd::Zero(mesh->V.rows());
-  for (Eigen::Index v = 0; v < bestImage.rows(); ++v) {
-    if (maps.camera(v) >= 0) bestImage(v) = model->cameras[std::size_t(maps.camera(v))].imageId;
-  }
-  result.vertexScalars["best_image"] = bestImage;
-  if (auto s = mesh::writePly(out / "quality.ply", result); !s) return fail(s.error());
-  quality::HeatMapOptions dpiScale;
-  dpiScale.marks = {thresholds.minimumDpi, thresholds.idealDpi};
-  if (auto s = quality::writeHeatMap(out / "dpi.png", quality::renderHeatMap(mesh->V, mesh->F, seen->sheet.normals, maps.dpi, dpiScale)); !s) {
-    return fail(s.error());
-  }
-  quality::HeatMapOptions anisotropyScale;
-  anisotropyScale.minimum = 1.0;
-  anisotropyScale.maximum = 4.0;
-  anisotropyScale.marks = {2.0};
-  anisotropyScale.unit = "";
-  if (auto s = quality::writeHeatMap(out / "anisotropy.png",
-                                     quality::renderHeatMap(mesh->V, mesh->F, seen->sheet.normals, maps.anisotropy, anisotropyScale));
-      !s) {
-    return fail(s.error());
-  }
-  const nlohmann::json report = {{"mesh", *meshPath},
-                                 {"cameras", model->cameras.size()},
-                                 {"vertices", mesh->V.rows()},
-                                 {"mm_per_unit", *mmPerUnit},
-                                 {"most_weighted_camera", summaryJson(weighted, thresholds)},
-                                 {"best_resolution_camera", summaryJson(sharpest, thresholds)}};
-  if (auto s = writeFileDurably(out / "quality.json", report.dump(2)); !s) return fail(s.error());
   if (args.flag("json")) {
-    printJson(report.dump(2));
+    printJson(files->json);
   } else {
-    std::cout << "quality: " << quality::toString(weighted.verdict) << " — " << int(weighted.fractionAtMinimum * 1000) / 10.0
-              << " % of the area at ≥ " << thresholds.minimumDpi << " DPI, " << int(weighted.fractionAtIdeal * 1000) / 10.0
-              << " % at ≥ " << thresholds.idealDpi << " DPI, 5th percentile " << int(weighted.percentile5Dpi) << " DPI\n"
-              << "wrote quality.ply, quality.json, dpi.png and anisotropy.png in " << out.string() << "\n";
+    printVerdict(weighted, thresholds);
+    std::cout << "wrote quality.ply, quality.json, heat maps, histograms and report.html in " << out.string() << "\n";
   }
   return kExitOk;
+}
+
+// --book B --side S: QA of the side's newest reconstruction, recorded in the catalogue.
+int qualityOfSide(const Args& args) {
+  auto side = args.required("side");
+  if (!side) return fail(side.error());
+  auto book = openBook(args, "quality");
+  if (!book) return fail(book.error());
+  std::optional<fs::path> folder;
+  if (auto report = args.value("report")) folder = fs::path(*report);
+  TerminalProgress progress(!args.flag("json"));
+  auto done = jobs::assessSideQuality(**book, *side, folder, progress.context());
+  if (!done) return fail(done.error());
+  if (args.flag("json")) {
+    nlohmann::json j = nlohmann::json::parse(done->files.json);
+    j["side"] = *side;
+    j["report"] = (done->folder / "report.html").string();
+    printJson(j.dump(2));
+  } else {
+    const db::BookSettings b = (*book)->catalogue().bookSettings();
+    printVerdict(done->files.weighted, {b.qualityMinDpi, b.qualityIdealDpi, b.qualityPassFraction});
+    for (const auto& r : done->files.worst) {
+      std::cout << "  below " << b.qualityMinDpi << " DPI: " << int(r.areaMm2 / 100) << " cm² at the " << r.place << " ("
+                << r.kind << ")\n";
+    }
+    std::cout << "report: " << (done->folder / "report.html").string() << "\n";
+  }
+  return kExitOk;
+}
+
+// --book B --all: every side's newest QA figures in one table.
+int qualityOfBook(const Args& args) {
+  auto book = openBook(args, "quality");
+  if (!book) return fail(book.error());
+  db::Catalogue& catalogue = (*book)->catalogue();
+  nlohmann::json rows = nlohmann::json::array();
+  for (const db::Side& side : catalogue.sides()) {
+    const auto reports = catalogue.qualityReports(side.id);
+    nlohmann::json row = {{"side", side.label()}, {"status", db::toString(side.status)}};
+    if (!reports.empty()) {
+      const auto& r = reports.front();
+      row.update({{"verdict", r.verdict}, {"fraction_at_minimum", r.fractionMinimum}, {"fraction_at_ideal", r.fractionIdeal},
+                  {"percentile5_dpi", r.percentile5Dpi}, {"median_dpi", r.medianDpi},
+                  {"median_anisotropy", r.medianAnisotropy}, {"report", r.folder}, {"created_utc", r.createdUtc}});
+    }
+    rows.push_back(row);
+  }
+  if (args.flag("json")) {
+    printJson(nlohmann::json{{"sides", rows}}.dump(2));
+    return kExitOk;
+  }
+  std::cout << std::left << std::setw(8) << "side" << std::setw(16) << "status" << std::setw(8) << "verdict"
+            << std::right << std::setw(9) << "≥min" << std::setw(9) << "≥ideal" << std::setw(8) << "p5" << std::setw(8)
+            << "median" << "\n";
+  for (const auto& row : rows) {
+    std::cout << std::left << std::setw(8) << row["side"].get<std::string>() << std::setw(16)
+              << row["status"].get<std::string>();
+    if (!row.contains("verdict")) {
+      std::cout << "no QA yet\n";
+      continue;
+    }
+    std::cout << std::setw(8) << row["verdict"].get<std::string>() << std::right << std::fixed << std::setprecision(1)
+              << std::setw(8) << row["fraction_at_minimum"].get<double>() * 100 << "%" << std::setw(8)
+              << row["fraction_at_ideal"].get<double>() * 100 << "%" << std::setprecision(0) << std::setw(8)
+              << row["percentile5_dpi"].get<double>() << std::setw(8) << row["median_dpi"].get<double>() << "\n";
+  }
+  return kExitOk;
+}
+
+int qualityCommand(const Args& args) {
+  if (args.has("book")) {
+    if (args.has("mesh") || args.has("cameras")) return fail({ErrorCode::BadInput, "--book cannot be combined with --mesh/--cameras"});
+    if (args.flag("all") == args.has("side")) return fail({ErrorCode::BadInput, "with --book give either --side S or --all"});
+    return args.flag("all") ? qualityOfBook(args) : qualityOfSide(args);
+  }
+  return qualityOfMesh(args);
 }
 
 }  // namespace
 
 std::vector<Command> qualityCommands() {
   return {
-      {"quality", "--mesh MESH --cameras MODEL --out DIR [--images DIR]",
-       "Effective DPI and anisotropy per vertex of a mesh seen by COLMAP cameras: PLY, JSON figures, heat maps.",
+      {"quality", "(--mesh MESH --cameras MODEL --out DIR | --book B --side S [--report DIR] | --book B --all)",
+       "Effective DPI and anisotropy maps, figures, histograms and a one-page report; in a book, recorded per side.",
        {{"mesh", true, "FILE: mesh (.ply, .obj, .off) in the cameras' frame"},
         {"cameras", true, "DIR: COLMAP model folder (cameras and images, .txt or .bin)"},
         {"images", true, "DIR: the photographs (checked to exist)"},
         {"out", true, "DIR: where quality.ply and quality.json go"},
         {"mm-per-unit", true, "X: millimetres per model unit (default 1)"},
         {"minimum-dpi", true, "D: archival minimum (default 300)"},
-        {"ideal-dpi", true, "D: archival ideal (default 600)"}},
-       qualityOfMesh},
+        {"ideal-dpi", true, "D: archival ideal (default 600)"},
+        {"book", true, "BOOK: assess a side of this book (its newest reconstruction) with the book's thresholds"},
+        {"side", true, "SIDE: the side, e.g. A1r"},
+        {"report", true, "DIR: where the side's report goes (default: in its reconstruction folder)"},
+        {"all", false, "list every side's newest QA figures"}},
+       qualityCommand},
   };
 }
 

@@ -4,6 +4,9 @@
 
 #include <Eigen/Dense>
 
+#include <cmath>
+#include <iostream>
+
 #include "recto/mesh/mesh_io.h"
 #include "recto/param/injective.h"
 #include "recto/param/poisson.h"
@@ -179,6 +182,192 @@ TEST(Injective, MovedPinReusesTheSystemAndMatchesAFreshSolve) {
   Eigen::Vector2d pin = Eigen::Vector2d::Zero();
   for (int k = 0; k < 3; ++k) pin += c.pinned[0].point.barycentric(k) * w->uv.row(s.sheet.F(c.pinned[0].point.face, k)).transpose();
   EXPECT_LT((pin - c.pinned[0].uv).norm(), 1e-9);
+}
+
+
+// Targets of a smooth map whose rows wave (so a text-line constraint really moves the map),
+// optionally mirrored in u inside a disc (so the linear solve folds there).
+std::vector<Eigen::Matrix2d> wavyTargets(const Sheet& s, double mirrorRadius, double wave = 0.8) {
+  Eigen::MatrixX2d truth(s.flat.V.rows(), 2);
+  for (Eigen::Index v = 0; v < s.flat.V.rows(); ++v) {
+    const double x = s.flat.V(v, 0), y = s.flat.V(v, 1);
+    truth.row(v) << 1.05 * x + wave * std::sin(y / 6), 0.95 * y + wave * std::sin(x / 5);
+  }
+  std::vector<Eigen::Matrix2d> T = mapJacobians(triangleFrames(s.sheet.V, s.sheet.F), s.sheet.F, truth);
+  const Eigen::Matrix2d mirror = Eigen::Vector2d(-1, 1).asDiagonal();
+  for (Eigen::Index t = 0; t < s.sheet.F.rows(); ++t) {
+    if ((s.centroid(t) - Eigen::RowVector2d(11, 15)).norm() < mirrorRadius) T[std::size_t(t)] = mirror * T[std::size_t(t)];
+  }
+  return T;
+}
+
+// Text lines along grid rows (points in the lower triangle of quads (i, row)) and one pin.
+FlatConstraints textLines(const std::vector<int>& rows, bool pin = true) {
+  FlatConstraints c;
+  const Eigen::Vector3d mid(0.3, 0.3, 0.4);
+  for (int row : rows) {
+    c.sameV.emplace_back();
+    for (int i = 2; i < 28; i += 3) c.sameV.back().push_back({2 * (row * 30 + i), mid});
+  }
+  if (pin) c.pinned.push_back({{2 * (15 * 30 + 15), mid}, Eigen::Vector2d(15.4, 15.3)});
+  return c;
+}
+
+void expectLinesHold(const Sheet& s, const FlatConstraints& c, const Eigen::MatrixX2d& uv) {
+  auto v = [&](const SurfacePoint& p) {
+    double x = 0;
+    for (int k = 0; k < 3; ++k) x += p.barycentric(k) * uv(s.sheet.F(p.face, k), 1);
+    return x;
+  };
+  for (const auto& line : c.sameV) {
+    for (const auto& p : line) EXPECT_LT(std::abs(v(p) - v(line[0])), 1e-9);
+  }
+}
+
+TEST(Injective, AddingALineOnAReusedSolverMatchesAFreshSolver) {
+  // setConstraints with a new text line (a changed constraint structure) must leave the solver
+  // exactly as a fresh analyze would: the same cold and warm results.
+  const Sheet s;
+  for (int variant = 0; variant < 4; ++variant) {
+    SCOPED_TRACE(variant);
+    const double mirrorRadius = variant % 2 == 1 ? 5.0 : 0.0;
+    // Variants 2, 3: no pin (a gauge vertex holds the translation), stronger waves, and the
+    // added line between lines far apart, as in the restorer's edits.
+    const bool pin = variant < 2;
+    const std::vector<Eigen::Matrix2d> T = wavyTargets(s, mirrorRadius, pin ? 0.8 : 2.5);
+    const FlatConstraints before = pin ? textLines({4, 12, 24}) : textLines({3, 27}, false);
+    const FlatConstraints after = pin ? textLines({4, 12, 18, 24}) : textLines({3, 15, 27}, false);
+    InjectiveSolver reused;
+    ASSERT_TRUE(reused.analyze(s.sheet.V, s.sheet.F, before));
+    auto first = reused.solve(T);
+    ASSERT_TRUE(first) << first.error().message;
+    ASSERT_TRUE(reused.setConstraints(after));
+    auto warm = reused.solveFrom(first->uv, T);
+    ASSERT_TRUE(warm) << warm.error().message;
+    auto cold = reused.solve(T);
+    ASSERT_TRUE(cold) << cold.error().message;
+
+    InjectiveSolver fresh;
+    ASSERT_TRUE(fresh.analyze(s.sheet.V, s.sheet.F, after));
+    auto freshCold = fresh.solve(T);
+    ASSERT_TRUE(freshCold) << freshCold.error().message;
+    auto freshWarm = fresh.solveFrom(first->uv, T);
+    ASSERT_TRUE(freshWarm) << freshWarm.error().message;
+    std::cout << "variant " << variant << " first " << first->energy << " warm " << warm->energy << " cold "
+              << cold->energy << " fresh cold " << freshCold->energy << " fresh warm " << freshWarm->energy
+              << " linear " << freshCold->linearEnergy << " flipped " << freshCold->linearFlipped << " starts "
+              << int(warm->start) << int(freshCold->start) << " iterations " << warm->report.iterations << " "
+              << freshCold->report.iterations << "\n";
+    EXPECT_LT((cold->uv - freshCold->uv).cwiseAbs().maxCoeff(), 1e-9);
+    EXPECT_LT((warm->uv - freshWarm->uv).cwiseAbs().maxCoeff(), 1e-9);
+    // A flip-free linear solution of the new constraints is the optimum: taken warm too.
+    if (freshCold->linearFlipped == 0) {
+      EXPECT_EQ(warm->start, InjectiveStart::LinearSolution);
+      EXPECT_NEAR(warm->energy, warm->linearEnergy, 1e-9 * warm->linearEnergy);
+    }
+    // The edit moved the map, the warm re-solve reaches the fresh solve's energy.
+    EXPECT_GT((warm->uv - first->uv).cwiseAbs().maxCoeff(), 0.05);
+    EXPECT_LE(warm->energy, freshCold->energy * (1 + 1e-3) + 1e-9);
+    for (const auto* r : {&*warm, &*cold}) {
+      EXPECT_EQ(countFlipped(s.sheet.F, r->uv), 0);
+      EXPECT_GT(minDet(s.sheet.V, s.sheet.F, r->uv), 0);
+      expectLinesHold(s, after, r->uv);
+    }
+  }
+}
+
+TEST(Injective, LargeEditWarmStartReachesTheColdEnergy) {
+  // A pin dragged far across a sheet whose targets fold the linear solve: the previous map
+  // cannot be projected onto the new constraints without folding, so the warm solve walks;
+  // it must still end where a cold solve of the same problem ends.
+  const Sheet s;
+  const std::vector<Eigen::Matrix2d> T = wavyTargets(s, 5.0);
+  FlatConstraints c = textLines({4, 12, 24});
+  // A second pin, so that moving the first one deforms the map instead of translating it.
+  c.pinned.push_back({{2 * (26 * 30 + 26), Eigen::Vector3d(0.3, 0.3, 0.4)}, Eigen::Vector2d(26.9, 25.0)});
+  InjectiveSolver solver;
+  ASSERT_TRUE(solver.analyze(s.sheet.V, s.sheet.F, c));
+  auto first = solver.solve(T);
+  ASSERT_TRUE(first) << first.error().message;
+  c.pinned[0].uv += Eigen::Vector2d(-5.0, -3.0);
+  ASSERT_TRUE(solver.setConstraints(c));
+  auto warm = solver.solveFrom(first->uv, T);
+  ASSERT_TRUE(warm) << warm.error().message;
+  auto cold = solver.solve(T);
+  ASSERT_TRUE(cold) << cold.error().message;
+  std::cout << "large edit: first " << first->energy << " warm " << warm->energy << " (" << warm->substeps
+            << " sub-steps, " << warm->report.iterations << " iterations) cold " << cold->energy << " start "
+            << int(cold->start) << "\n";
+  EXPECT_EQ(countFlipped(s.sheet.F, warm->uv), 0);
+  EXPECT_LT(warm->constraintResidual, 1e-9);
+  EXPECT_LE(warm->energy, cold->energy * 1.01);
+}
+
+TEST(Injective, ReflectedDiscWithTextLinesSolvesFlipFree) {
+  // The benchmark's adversarial case at test size: smooth anisotropic targets, u mirrored in a
+  // disc a fifth of the sheet high (the linear solve folds there), 10 text lines and a pin.
+  const int n = 64, m = 40;
+  const mesh::TriangleMesh flat = test::planarGrid(n, m, 1.0);
+  const mesh::TriangleMesh sheet = test::crumpledSheet(n, m, 1.0, 0.8, n / 5.0, 0.02 * m);
+  Eigen::MatrixX2d truth(flat.V.rows(), 2);
+  for (Eigen::Index v = 0; v < flat.V.rows(); ++v) {
+    truth.row(v) << 1.05 * flat.V(v, 0) + 2 * std::sin(flat.V(v, 1) / 10), 0.95 * flat.V(v, 1) + 2 * std::sin(flat.V(v, 0) / 13);
+  }
+  std::vector<Eigen::Matrix2d> T = mapJacobians(triangleFrames(sheet.V, sheet.F), sheet.F, truth);
+  const Eigen::Matrix2d mirror = Eigen::Vector2d(-1, 1).asDiagonal();
+  for (Eigen::Index t = 0; t < sheet.F.rows(); ++t) {
+    const Eigen::RowVector2d c = (flat.V.row(flat.F(t, 0)) + flat.V.row(flat.F(t, 1)) + flat.V.row(flat.F(t, 2))).leftCols<2>() / 3;
+    if ((c - Eigen::RowVector2d(n / 3.0, m / 2.0)).norm() < m / 10.0) T[std::size_t(t)] = mirror * T[std::size_t(t)];
+  }
+  FlatConstraints lines;
+  const Eigen::Vector3d mid(0.3, 0.3, 0.4);
+  for (int line = 0; line < 10; ++line) {
+    lines.sameV.emplace_back();
+    const int row = 2 + line * (m - 4) / 10;
+    for (int i = 0; i < 20; ++i) lines.sameV.back().push_back({2 * (row * n + 2 + i * (n - 4) / 20), mid});
+  }
+  lines.pinned.push_back({{2 * ((m / 2) * n + n / 2), mid}, Eigen::Vector2d(n / 2.0, m / 2.0)});
+  InjectiveSolver solver;
+  ASSERT_TRUE(solver.analyze(sheet.V, sheet.F, lines));
+  auto r = solver.solve(T);
+  ASSERT_TRUE(r) << r.error().message;
+  EXPECT_GT(r->linearFlipped, 20);
+  // The start already meets the constraints: no walk from a Tutte embedding (at the
+  // benchmark's 50k triangles that walk ran out of sub-steps after minutes and refused).
+  EXPECT_EQ(r->start, InjectiveStart::ZeroedTargets);
+  EXPECT_EQ(r->substeps, 0);
+  EXPECT_EQ(countFlipped(sheet.F, r->uv), 0);
+  EXPECT_GT(minDet(sheet.V, sheet.F, r->uv), 0);
+  EXPECT_LT(r->constraintResidual, 1e-9);
+  for (const auto& line : lines.sameV) {
+    for (const auto& p : line) {
+      double dv = 0;
+      for (int k = 0; k < 3; ++k) {
+        dv += p.barycentric(k) * r->uv(sheet.F(p.face, k), 1) - line[0].barycentric(k) * r->uv(sheet.F(line[0].face, k), 1);
+      }
+      EXPECT_LT(std::abs(dv), 1e-9);
+    }
+  }
+  // Outside the mirrored disc the map follows the targets: the energy stays within the disc's
+  // own share (each mirrored triangle costs about A·‖T − mirror·T‖² ≤ 4·A·‖T‖² at worst).
+  double discBound = 0;
+  const TriangleFrames fr = triangleFrames(sheet.V, sheet.F);
+  for (Eigen::Index t = 0; t < sheet.F.rows(); ++t) {
+    const Eigen::RowVector2d c = (flat.V.row(flat.F(t, 0)) + flat.V.row(flat.F(t, 1)) + flat.V.row(flat.F(t, 2))).leftCols<2>() / 3;
+    if ((c - Eigen::RowVector2d(n / 3.0, m / 2.0)).norm() < m / 10.0 + 2) discBound += 4 * fr.area(t) * T[std::size_t(t)].squaredNorm();
+  }
+  EXPECT_LT(r->energy, r->linearEnergy + discBound);
+  // Warm re-solve after the pin moves keeps all of it.
+  lines.pinned[0].uv += Eigen::Vector2d(0.7, 0.4);
+  ASSERT_TRUE(solver.setConstraints(lines));
+  auto w = solver.solveFrom(r->uv, T);
+  ASSERT_TRUE(w) << w.error().message;
+  EXPECT_EQ(countFlipped(sheet.F, w->uv), 0);
+  EXPECT_LT(w->constraintResidual, 1e-9);
+  EXPECT_NEAR(w->energy, r->energy, 1e-6 * r->energy);  // one pin only: the edit is a translation
+  std::cout << "reflected disc: energy " << r->energy << " linear " << r->linearEnergy << " start " << int(r->start)
+            << " iterations " << r->report.iterations << " sub-steps " << r->substeps << " warm iterations "
+            << w->report.iterations << "\n";
 }
 
 }  // namespace

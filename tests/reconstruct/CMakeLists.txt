@@ -16,3 +16,22 @@ if(TARGET recto_synth)
   recto_add_test(reconstruct_dense_truth_test SOURCES dense_truth_test.cpp DEPS recto::reconstruct recto::synth
                  LABELS reconstruct)
 endif()
+# Meshing, clean-up to the sheet and metric scale (issue 5, steps 3–5). The whole chain on a
+# synthetic sheet and the checker on rendered photographs take minutes: "slow" label only.
+recto_add_test(reconstruct_surface_mesher_test SOURCES surface_mesher_test.cpp DEPS recto::reconstruct
+               LABELS reconstruct)
+set_property(TEST reconstruct_surface_mesher_test APPEND PROPERTY ENVIRONMENT "GTEST_FILTER=-*Poisson*")
+add_test(NAME reconstruct_surface_mesher_slow COMMAND reconstruct_surface_mesher_test --gtest_filter=*Poisson*)
+set_tests_properties(reconstruct_surface_mesher_slow PROPERTIES TIMEOUT 1800 LABELS "reconstruct;slow")
+if(TARGET recto_synth)
+  recto_add_test(reconstruct_sheet_cleanup_test SOURCES sheet_cleanup_test.cpp
+                 DEPS recto::reconstruct recto::synth LABELS reconstruct)
+  set_property(TEST reconstruct_sheet_cleanup_test APPEND PROPERTY ENVIRONMENT "GTEST_FILTER=SheetCleanup.*")
+  add_test(NAME reconstruct_sheet_chain_slow COMMAND reconstruct_sheet_cleanup_test --gtest_filter=SheetChain.*)
+  set_tests_properties(reconstruct_sheet_chain_slow PROPERTIES TIMEOUT 1800 LABELS "reconstruct;slow")
+  recto_add_test(reconstruct_metric_scale_test SOURCES metric_scale_test.cpp
+                 DEPS recto::reconstruct recto::synth LABELS reconstruct)
+  set_property(TEST reconstruct_metric_scale_test APPEND PROPERTY ENVIRONMENT "GTEST_FILTER=MetricScale.*")
+  add_test(NAME reconstruct_metric_scale_slow COMMAND reconstruct_metric_scale_test --gtest_filter=CheckerFolio.*)
+  set_tests_properties(reconstruct_metric_scale_slow PROPERTIES TIMEOUT 1800 LABELS "reconstruct;slow")
+endif()

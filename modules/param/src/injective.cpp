@@ -29,7 +29,10 @@ Status InjectiveOptions::Check() const {
   if (maxIterations < 1 || maxSubsteps < 1 || newtonPerSubstep < 0) {
     return Error{ErrorCode::BadInput, "iteration limits must be positive"};
   }
-  if (!(tolerance > 0) || !(minDeterminant > 0)) return Error{ErrorCode::BadInput, "tolerances must be positive"};
+  if (!(tolerance > 0) || !(energyTolerance >= 0) || !(minDeterminant > 0)) {
+    return Error{ErrorCode::BadInput, "tolerances must be positive"};
+  }
+  if (zeroedTargetRounds < 0) return Error{ErrorCode::BadInput, "zeroedTargetRounds must not be negative"};
   return {};
 }
 
@@ -134,6 +137,9 @@ struct InjectiveSolver::Impl {
   detail::SpMat H;
   bool ready = false;
   bool assemblerReady = false;  // the 2-axis Newton assembler, built on the first barrier step
+  // `chol` holds the factorization of a Newton Hessian of this solve, and the last step taken
+  // with it went well enough to take the next one with it too (see newtonStep).
+  bool factorCurrent = false, reuseFactor = false;
   // Per solve.
   std::vector<Eigen::Matrix2d> T;
   std::vector<double> s;  // barrier scale per triangle
@@ -191,8 +197,6 @@ struct InjectiveSolver::Impl {
     for (std::size_t t = 0; t < T.size(); ++t) s[t] = std::max(dets[t], 0.01 * detReference);
   }
 
-  // One projected-Newton step with the flip-preventing line search. Returns the relative
-  // decrement (0 when converged without a factorization) or an error.
   // Nᵀ g for both axes (g: 2·#V, axis-major), as [axis 0 free; axis 1 free].
   Eigen::VectorXd reduceBoth(const Eigen::VectorXd& g) const {
     const int n = nv();
@@ -230,10 +234,12 @@ struct InjectiveSolver::Impl {
           Mat4 Hdet = Mat4::Zero();
           Hdet(0, 3) = Hdet(3, 0) = 1;
           Hdet(1, 2) = Hdet(2, 1) = -1;
-          HJ += A * mu * (b.d2 / (tau * tau * st) * cof * cof.transpose() + b.d1 / tau * Hdet);
-          Eigen::SelfAdjointEigenSolver<Mat4> eig(HJ);
-          const Vec4 lambda = eig.eigenvalues().cwiseMax(1e-12 * A);
-          HJ = eig.eigenvectors() * lambda.asDiagonal() * eig.eigenvectors().transpose();
+          // Only the barrier's part is clamped to positive semidefinite: then the local Hessian
+          // is at least the data term's 2A·I, which the convergence test in newtonStep relies on.
+          const Mat4 Hb = A * mu * (b.d2 / (tau * tau * st) * cof * cof.transpose() + b.d1 / tau * Hdet);
+          Eigen::SelfAdjointEigenSolver<Mat4> eig(Hb);
+          const Vec4 lambda = eig.eigenvalues().cwiseMax(0.0);
+          HJ += eig.eigenvectors() * lambda.asDiagonal() * eig.eigenvectors().transpose();
         }
       }
       Mat46 D = Mat46::Zero();
@@ -253,17 +259,26 @@ struct InjectiveSolver::Impl {
     return active;
   }
 
-  // One projected-Newton step with the flip-preventing line search. Returns the relative
-  // decrement (0 when converged without a factorization) or an error.
-  Result<double> newtonStep(Eigen::MatrixX2d& uv, double gradientScale) {
+  // What one Newton step achieved, relative to the energy before it.
+  struct Step {
+    double decrement = 0;  // the Newton decrement −gᵀd (the model's predicted decrease, doubled)
+    double decrease = 0;   // the energy decrease the line search accepted
+    bool stale = false;    // taken with an earlier iteration's Hessian: no proof of convergence
+  };
+
+  // One projected-Newton step with the flip-preventing line search: the step starts at the
+  // largest length before any det J_t reaches zero (times 0.9, at most 1) and halves until the
+  // energy decreases enough. A zero Step: converged (no gradient, or no decrease possible).
+  Result<Step> newtonStep(Eigen::MatrixX2d& uv, double gradientScale) {
     const int n = nv();
     Eigen::VectorXd g;
     const bool active = localTerms(uv, g, nullptr);
     const Eigen::VectorXd gr = reduceBoth(g);
-    if (gr.size() == 0 || gr.lpNorm<Eigen::Infinity>() <= 1e-11 * gradientScale) return 0.0;
+    if (gr.size() == 0 || gr.lpNorm<Eigen::Infinity>() <= 1e-11 * gradientScale) return Step{};
     const int n0 = system.elimination(0).freeCount(), n1 = system.elimination(1).freeCount();
-    Eigen::VectorXd dxFull(2 * n);
     Eigen::VectorXd dy;
+    bool reused = false;
+    const double e0 = energy(uv);
     if (!active) {
       // No barrier anywhere: the Hessian is 2·blockdiag(Nᵀ L N) per axis, already factorized by
       // the flat system; no assembly or factorization.
@@ -271,34 +286,157 @@ struct InjectiveSolver::Impl {
       if (n0 > 0) dy.head(n0) = -0.5 * system.solveReduced(0, gr.head(n0));
       if (n1 > 0) dy.tail(n1) = -0.5 * system.solveReduced(1, gr.tail(n1));
     } else {
-      if (!assemblerReady) {
-        assembler.build(F(), 2, {&system.elimination(0), &system.elimination(1)});
-        H = detail::SpMat();  // the old values do not fit the new pattern
-        assemblerReady = true;
+      // The barrier's clamped Hessian is positive semidefinite, so gᵀ(H_data + H_barrier)⁻¹g ≤
+      // gᵀH_data⁻¹g: when the decrement through the data Hessian (two back-substitutions with
+      // the flat system's factors) is already below the tolerance, so is Newton's, and the
+      // factorization is skipped. This is what keeps a warm re-solve from a converged map cheap.
+      double bound = 0;
+      if (n0 > 0) bound += 0.5 * gr.head(n0).dot(system.solveReduced(0, gr.head(n0)));
+      if (n1 > 0) bound += 0.5 * gr.tail(n1).dot(system.solveReduced(1, gr.tail(n1)));
+      if (bound <= options.tolerance * e0) return Step{};
+      reused = factorCurrent && reuseFactor;
+      if (!reused) {
+        if (!assemblerReady) {
+          assembler.build(F(), 2, {&system.elimination(0), &system.elimination(1)});
+          H = detail::SpMat();  // the old values do not fit the new pattern
+          assemblerReady = true;
+        }
+        blocks.resize(std::size_t(F().rows()) * 36);
+        localTerms(uv, g, &blocks);
+        assembler.assemble(blocks, H);
+        if (auto st = chol.compute(H); !st) return Error{ErrorCode::Internal, "the Newton system is not positive definite"};
+        factorCurrent = true;
       }
-      blocks.resize(std::size_t(F().rows()) * 36);
-      localTerms(uv, g, &blocks);
-      assembler.assemble(blocks, H);
-      if (auto st = chol.compute(H); !st) return Error{ErrorCode::Internal, "the Newton system is not positive definite"};
       dy = -chol.solve(gr);
     }
     const double decrement = -gr.dot(dy);
-    dxFull.head(n) = system.expandDirection(0, dy.head(n0));
-    dxFull.tail(n) = system.expandDirection(1, dy.tail(n1));
     Eigen::MatrixX2d dx(n, 2);
-    dx.col(0) = dxFull.head(n);
-    dx.col(1) = dxFull.tail(n);
-    const double e0 = energy(uv);
+    dx.col(0) = system.expandDirection(0, dy.head(n0));
+    dx.col(1) = system.expandDirection(1, dy.tail(n1));
     double alpha = std::min(1.0, 0.9 * maxStepAlong(uv, dx));
     for (int k = 0; k < 40; ++k, alpha *= 0.5) {
       const Eigen::MatrixX2d trial = uv + alpha * dx;
       const double e = energy(trial);
       if (e <= e0 - 1e-4 * alpha * decrement) {
         uv = trial;
-            return decrement / std::max(e0, 1e-300);
+        // The factorization costs far more than a step (about 20 back-substitutions at 50k
+        // triangles), so the next step reuses it (a quasi-Newton step with a slightly stale,
+        // still positive definite Hessian) while full steps achieve at least half the model's
+        // decrease; otherwise the next step refactorizes.
+        reuseFactor = active && alpha == 1.0 && e0 - e >= 0.25 * decrement;
+        const double scale = std::max(e0, 1e-300);
+        if (reused && decrement <= options.tolerance * scale) reuseFactor = false;  // confirm with a fresh one
+        return Step{decrement / scale, (e0 - e) / scale, reused};
       }
     }
-    return 0.0;  // no decrease possible at machine precision: converged
+    reuseFactor = false;
+    if (reused) return newtonStep(uv, gradientScale);  // retry with the current Hessian
+    return Step{};  // no decrease possible at machine precision: converged
+  }
+
+  std::vector<Eigen::Matrix2d> jacobians(const Eigen::MatrixX2d& uv) const {
+    std::vector<Eigen::Matrix2d> J(std::size_t(F().rows()));
+    for (Eigen::Index t = 0; t < F().rows(); ++t) J[std::size_t(t)] = jacobian(uv, t);
+    return J;
+  }
+
+  // Every det J_t > 0 (the barrier energy is finite).
+  bool flipFree(const Eigen::MatrixX2d& uv) const { return uv.allFinite() && std::isfinite(energy(uv)); }
+
+  // A flip-free start on the constraint set when the linear solve folds: triangles whose
+  // targets no orientation-preserving map follows (reflected, or det T_t below the barrier's
+  // floor), the triangles the linear solve folds and a ring around both get a zero target.
+  // That region is then filled by the Dirichlet-minimal (harmonic) interpolation of its
+  // surroundings, which keeps orientation where the surroundings' image is not folded, while
+  // every other triangle keeps its target and the hard constraints hold exactly. Each round
+  // grows the region by the triangles still folded plus a ring and costs one back-substitution
+  // with the flat system's factorizations. False when no round gives a flip-free map.
+  bool zeroedTargetStart(const std::vector<Eigen::Matrix2d>& targets, const Eigen::MatrixX2d& linear,
+                         Eigen::MatrixX2d& out) const {
+    const Eigen::Index nf = F().rows();
+    std::vector<char> zeroed(std::size_t(nf), 0);
+    for (Eigen::Index t = 0; t < nf; ++t) {
+      zeroed[std::size_t(t)] = targets[std::size_t(t)].determinant() < 0.01 * detReference ? 1 : 0;
+    }
+    std::vector<char> touched(std::size_t(nv()), 0);
+    std::vector<Eigen::Matrix2d> reduced = targets;
+    Eigen::MatrixX2d x = linear;
+    for (int round = 0; round < options.zeroedTargetRounds; ++round) {
+      for (Eigen::Index t = 0; t < nf; ++t) {
+        if (!(jacobian(x, t).determinant() > 0)) zeroed[std::size_t(t)] = 1;
+      }
+      std::fill(touched.begin(), touched.end(), 0);
+      for (Eigen::Index t = 0; t < nf; ++t) {
+        if (zeroed[std::size_t(t)] != 0) {
+          for (int k = 0; k < 3; ++k) touched[std::size_t(F()(t, k))] = 1;
+        }
+      }
+      for (Eigen::Index t = 0; t < nf; ++t) {
+        bool ring = false;
+        for (int k = 0; k < 3; ++k) ring = ring || touched[std::size_t(F()(t, k))] != 0;
+        if (ring) zeroed[std::size_t(t)] = 1;
+        reduced[std::size_t(t)] = zeroed[std::size_t(t)] != 0 ? Eigen::Matrix2d::Zero() : targets[std::size_t(t)];
+      }
+      x = system.solveLinear(reduced, nullptr);
+      if (flipFree(x)) {
+        out = std::move(x);
+        return true;
+      }
+    }
+    return false;
+  }
+
+  // Tutte embedding onto a circle of the targets' total area, rotated and moved onto the
+  // linear solution (Procrustes without reflection) so the constraints are nearly met.
+  Result<Eigen::MatrixX2d> tutteStart(const Eigen::MatrixX2d& linear) const {
+    double targetArea = 0;
+    for (Eigen::Index t = 0; t < F().rows(); ++t) targetArea += system.frames().area(t) * s[std::size_t(t)];
+    auto tutte = tutteEmbedding(V, F(), std::sqrt(targetArea / std::numbers::pi));
+    if (!tutte) return tutte.error();
+    Eigen::MatrixX2d uv = std::move(tutte).value();
+    const Eigen::RowVector2d cu = uv.colwise().mean(), cl = linear.colwise().mean();
+    const Eigen::Matrix2d M = (uv.rowwise() - cu).transpose() * (linear.rowwise() - cl);
+    const double angle = std::atan2(M(0, 1) - M(1, 0), M(0, 0) + M(1, 1));
+    Eigen::Matrix2d R;
+    R << std::cos(angle), -std::sin(angle), std::sin(angle), std::cos(angle);
+    uv = ((uv.rowwise() - cu) * R.transpose()).rowwise() + cl;
+    if (countFlipped(F(), uv) > 0) return Error{ErrorCode::Internal, "the Tutte embedding folds triangles"};
+    return uv;
+  }
+
+  // Sub-steps from a flip-free map towards the hard constraints: move along the smoothest
+  // correction (the linear solve whose targets are the current Jacobians) as far as no
+  // triangle degenerates, then let a few Newton iterations (inside the constraints' null
+  // space, so the remaining gap is unchanged) relax the barrier before the next step. These
+  // iterations have their own budget (maxSubsteps · newtonPerSubstep), so a long walk cannot
+  // use up the iterations of the final minimisation.
+  Status walkToConstraints(Eigen::MatrixX2d& uv, double gradientScale, int& substeps, const JobContext& context) {
+    double valueScale = 1e-300;
+    for (int a = 0; a < 2; ++a) {
+      if (system.values(a).size() > 0) valueScale = std::max(valueScale, system.values(a).cwiseAbs().maxCoeff());
+    }
+    valueScale = std::max(valueScale, (uv.colwise().maxCoeff() - uv.colwise().minCoeff()).norm());
+    while (detail::constraintResidual(system, uv) > 1e-12 * valueScale) {
+      if (context.stopRequested()) return Error{ErrorCode::Cancelled, "injective inversion cancelled"};
+      if (substeps >= options.maxSubsteps) {
+        return Error{ErrorCode::BadInput, "the hard constraints cannot be met without folding triangles (stopped after " +
+                                              std::to_string(substeps) + " sub-steps)"};
+      }
+      ++substeps;
+      const Eigen::MatrixX2d delta = system.solveLinear(jacobians(uv), nullptr) - uv;
+      const double alphaMax = maxStepAlong(uv, delta);
+      const double beta = alphaMax > 1.0 ? 1.0 : 0.8 * alphaMax;
+      if (!(beta > 1e-12)) return Error{ErrorCode::BadInput, "the hard constraints cannot be met without folding triangles"};
+      uv += beta * delta;
+      if (beta == 1.0) uv = system.project(uv);
+      context.progress(0.5 * std::min(1.0, double(substeps) / options.maxSubsteps), "injective inversion: constraints");
+      for (int k = 0; k < options.newtonPerSubstep; ++k) {
+        auto step = newtonStep(uv, gradientScale);
+        if (!step) return step.error();
+        if (step->decrement <= options.tolerance) break;
+      }
+    }
+    return {};
   }
 
   Result<InjectiveResult> run(const Eigen::MatrixX2d* start, const std::vector<Eigen::Matrix2d>& targets,
@@ -353,80 +491,73 @@ Result<InjectiveResult> InjectiveSolver::Impl::run(const Eigen::MatrixX2d* start
   }
   if (auto st = system.setValues(constraints, start != nullptr ? *start : Eigen::MatrixX2d()); !st) return st.error();
   prepareTargets(targets);
+  factorCurrent = reuseFactor = false;
   InjectiveResult r;
   context.progress(0.0, "injective inversion: linear solve");
   const Eigen::MatrixX2d linear = system.solveLinear(targets, nullptr);
   r.linearEnergy = system.dataEnergy(linear, targets);
   r.linearFlipped = countFlipped(F(), linear);
-  Eigen::MatrixX2d uv;
-  if (start != nullptr) {
-    uv = *start;
-    r.start = InjectiveStart::Given;
-  } else if (r.linearFlipped == 0 && std::isfinite(energy(linear))) {
-    uv = linear;
-    r.start = InjectiveStart::LinearSolution;
-  } else {
-    // Tutte embedding onto a circle of the targets' total area, rotated and moved onto the
-    // linear solution (Procrustes without reflection) so the constraints are nearly met.
-    double targetArea = 0;
-    for (Eigen::Index t = 0; t < F().rows(); ++t) targetArea += system.frames().area(t) * s[std::size_t(t)];
-    auto tutte = tutteEmbedding(V, F(), std::sqrt(targetArea / std::numbers::pi));
-    if (!tutte) return tutte.error();
-    uv = std::move(tutte).value();
-    const Eigen::RowVector2d cu = uv.colwise().mean(), cl = linear.colwise().mean();
-    const Eigen::Matrix2d M = (uv.rowwise() - cu).transpose() * (linear.rowwise() - cl);
-    const double angle = std::atan2(M(0, 1) - M(1, 0), M(0, 0) + M(1, 1));
-    Eigen::Matrix2d R;
-    R << std::cos(angle), -std::sin(angle), std::sin(angle), std::cos(angle);
-    uv = ((uv.rowwise() - cu) * R.transpose()).rowwise() + cl;
-    r.start = InjectiveStart::Tutte;
-    if (countFlipped(F(), uv) > 0) return Error{ErrorCode::Internal, "the Tutte embedding folds triangles"};
-  }
   Eigen::VectorXd bFull(2 * n);
   bFull << system.linearTerm(targets, 0), system.linearTerm(targets, 1);
   const double gradientScale = std::max(reduceBoth(bFull).lpNorm<Eigen::Infinity>(), 1e-300);
-  auto constraintGap = [&](const Eigen::MatrixX2d& x) { return detail::constraintResidual(system, x); };
-  double valueScale = 1e-300;
-  for (int a = 0; a < 2; ++a) {
-    if (system.values(a).size() > 0) valueScale = std::max(valueScale, system.values(a).cwiseAbs().maxCoeff());
+
+  // The start, best first. A flip-free linear solution minimises the data term on the
+  // constraint set, so it is taken for warm solves too (the previous map is then irrelevant).
+  // Otherwise a warm start is moved onto the new constraints (projected in one step when that
+  // does not fold, else walked), and a cold one (or a warm one whose walk fails) starts from
+  // the linear solve with the unattainable targets zeroed, or, failing that, from a Tutte
+  // embedding walked onto the constraints.
+  Eigen::MatrixX2d uv;
+  bool placed = false;
+  Error walkError{ErrorCode::BadInput, "the hard constraints cannot be met without folding triangles"};
+  if (r.linearFlipped == 0 && flipFree(linear)) {
+    uv = linear;
+    r.start = InjectiveStart::LinearSolution;
+    placed = true;
   }
-  valueScale = std::max(valueScale, (uv.colwise().maxCoeff() - uv.colwise().minCoeff()).norm());
-  int iterations = 0;
+  if (!placed && start != nullptr) {
+    r.start = InjectiveStart::Given;
+    Eigen::MatrixX2d projected = system.solveLinear(jacobians(*start), nullptr);
+    if (flipFree(projected)) {
+      uv = std::move(projected);
+      placed = true;
+    } else {
+      uv = *start;
+      auto walked = walkToConstraints(uv, gradientScale, r.substeps, context);
+      if (!walked && walked.error().code == ErrorCode::Cancelled) return walked.error();
+      placed = walked.isOk();
+      if (!walked) walkError = walked.error();
+    }
+  }
+  if (!placed && zeroedTargetStart(targets, linear, uv)) {
+    r.start = InjectiveStart::ZeroedTargets;
+    placed = true;
+  }
+  if (!placed) {
+    auto tutte = tutteStart(linear);
+    if (!tutte) return tutte.error();
+    uv = std::move(tutte).value();
+    r.start = InjectiveStart::Tutte;
+    int substeps = 0;
+    auto walked = walkToConstraints(uv, gradientScale, substeps, context);
+    r.substeps += substeps;
+    if (!walked) return walked.error().code == ErrorCode::Cancelled ? walked.error() : walkError;
+  }
+
+  int iterations = 0, slow = 0;
   double lastDecrement = 0;
-  // Sub-steps towards the hard constraints: move along the smoothest correction (the linear
-  // solve whose targets are the current Jacobians) as far as no triangle degenerates, then
-  // let Newton relax the barrier before the next step.
-  while (constraintGap(uv) > 1e-12 * valueScale) {
-    if (context.stopRequested()) return Error{ErrorCode::Cancelled, "injective inversion cancelled"};
-    if (r.substeps >= options.maxSubsteps) {
-      return Error{ErrorCode::BadInput, "the hard constraints cannot be met without folding triangles (stopped after " +
-                                            std::to_string(r.substeps) + " sub-steps)"};
-    }
-    ++r.substeps;
-    std::vector<Eigen::Matrix2d> current(std::size_t(F().rows()));
-    for (Eigen::Index t = 0; t < F().rows(); ++t) current[std::size_t(t)] = jacobian(uv, t);
-    const Eigen::MatrixX2d delta = system.solveLinear(current, nullptr) - uv;
-    const double alphaMax = maxStepAlong(uv, delta);
-    const double beta = alphaMax > 1.0 ? 1.0 : 0.8 * alphaMax;
-    if (!(beta > 1e-12)) {
-      return Error{ErrorCode::BadInput, "the hard constraints cannot be met without folding triangles"};
-    }
-    uv += beta * delta;
-    if (beta == 1.0) uv = system.project(uv);
-    context.progress(0.5 * std::min(1.0, double(r.substeps) / options.maxSubsteps), "injective inversion: constraints");
-    for (int k = 0; k < options.newtonPerSubstep && iterations < options.maxIterations; ++k, ++iterations) {
-      auto step = newtonStep(uv, gradientScale);
-      if (!step) return step.error();
-      if (*step <= options.tolerance) break;
-    }
-  }
   for (; iterations < options.maxIterations; ++iterations) {
     if (context.stopRequested()) return Error{ErrorCode::Cancelled, "injective inversion cancelled"};
     auto step = newtonStep(uv, gradientScale);
     if (!step) return step.error();
-    lastDecrement = *step;
+    lastDecrement = step->decrement;
     context.progress(0.5 + 0.5 * double(iterations) / options.maxIterations, "injective inversion: Newton");
+    if (step->stale) continue;  // convergence is judged on fresh Hessians only
     if (lastDecrement <= options.tolerance) break;
+    // Barrier-limited Newton can crawl with decrements far above the tolerance: stop when the
+    // energy itself has stopped moving for two iterations in a row.
+    slow = step->decrease < options.energyTolerance ? slow + 1 : 0;
+    if (slow >= 2) break;
   }
   uv = system.project(uv);
   r.uv = uv;
@@ -438,14 +569,13 @@ Result<InjectiveResult> InjectiveSolver::Impl::run(const Eigen::MatrixX2d* start
                                           std::to_string(r.minDeterminant) + ")"};
   }
   r.energy = system.dataEnergy(uv, targets);
-  r.constraintResidual = constraintGap(uv);
+  r.constraintResidual = detail::constraintResidual(system, uv);
   r.report.iterations = iterations;
   r.report.residual = lastDecrement;
   r.report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   context.progress(1.0, "injective inversion");
   return r;
 }
-
 Result<InjectiveResult> injectiveInversion(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F,
                                            const std::vector<Eigen::Matrix2d>& targets,
                                            const FlatConstraints& constraints, const InjectiveOptions& options,

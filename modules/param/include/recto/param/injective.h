@@ -7,8 +7,10 @@
 /// projected Newton (per-triangle Hessians clamped to positive semidefinite, Teran et al.)
 /// with the flip-preventing line search of Smith & Schaefer 2015 (largest step before any
 /// det J_t reaches zero, from the per-triangle quadratic in the step length), inside the
-/// null space of the constraints. Hard constraints are reached by sub-stepping from a
-/// flip-free start (linear solution, Tutte embedding, or the previous solution).
+/// null space of the constraints. The start is flip-free and on the hard constraints: the
+/// linear solution when it does not fold, else (warm) the previous solution moved onto the new
+/// constraints, else the linear solve with the unattainable targets zeroed; only when those
+/// fold too is a Tutte embedding walked onto the constraints by sub-steps.
 #include <memory>
 #include <vector>
 
@@ -26,17 +28,33 @@ struct InjectiveOptions {
   /// The barrier acts where det J_t < barrierThreshold · s_t, s_t = max(|det T_t|, 0.01 · median |det T|).
   double barrierThreshold = 0.1;
   double barrierWeight = 1.0;       ///< barrier energy scale relative to the data term
-  int maxIterations = 200;          ///< Newton iterations in all
+  /// Newton iterations once the start meets the hard constraints, counting the steps that
+  /// reuse an earlier iteration's factorization (the walk onto the constraints has its own
+  /// budget, maxSubsteps · newtonPerSubstep).
+  int maxIterations = 200;
   double tolerance = 1e-9;          ///< stop when the Newton decrement < tolerance · energy
+  /// Also stop when two Newton iterations in a row lower the energy by less than this
+  /// fraction (barrier-limited steps that no longer change the map).
+  double energyTolerance = 1e-7;
   int maxSubsteps = 100;            ///< steps towards the hard constraints before giving up
   int newtonPerSubstep = 3;         ///< Newton iterations between constraint steps
+  /// Rounds of growing the zeroed-target region for the cold start (see InjectiveStart).
+  int zeroedTargetRounds = 8;
   /// The result is rejected as degenerate when some det J_t ≤ minDeterminant · median |det T|.
   double minDeterminant = 1e-10;
   [[nodiscard]] Status Check() const;
 };
 
 /// Where a solve started.
-enum class InjectiveStart { LinearSolution, Tutte, Given };
+enum class InjectiveStart {
+  LinearSolution,  ///< the linear (Poisson) solution was flip-free (cold or warm)
+  Tutte,           ///< a Tutte embedding walked onto the hard constraints
+  Given,           ///< the warm start, projected or walked onto the new hard constraints
+  /// The linear solve with zero targets where no orientation-preserving map can follow them
+  /// (reflected or near-zero det T_t) and where the linear solve folds, plus a ring: that
+  /// region is filled harmonically, the rest keeps its targets and the constraints hold.
+  ZeroedTargets,
+};
 
 /// A flip-free flat map.
 struct InjectiveResult {
@@ -65,10 +83,15 @@ class InjectiveSolver {
   Status analyze(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, const FlatConstraints& constraints);
   /// New constraints on the analysed mesh (an editor's edit).
   Status setConstraints(const FlatConstraints& constraints);
-  /// Cold start: from the linear solution when it is flip-free, else from a Tutte embedding
-  /// of the disc onto a circle. targets: #F 2×2 in the triangles' frames.
+  /// Cold start: from the linear solution when it is flip-free, else from the zeroed-target
+  /// linear solve, else from a Tutte embedding of the disc onto a circle (InjectiveStart).
+  /// targets: #F 2×2 in the triangles' frames.
   Result<InjectiveResult> solve(const std::vector<Eigen::Matrix2d>& targets, const JobContext& context = JobContext::none());
-  /// Warm start from a flip-free map (#V×2), e.g. the previous solution before an edit.
+  /// Warm start from a flip-free map (#V×2), e.g. the previous solution before an edit. A
+  /// flip-free linear solution of the new constraints is taken instead (it minimises the data
+  /// term there); otherwise `start` is projected (or walked) onto the new constraints, falling
+  /// back to the cold starts when that fails. Results do not depend on earlier solves or
+  /// setConstraints() calls, only on the current constraints, targets and `start`.
   /// BadInput when `start` folds a triangle.
   Result<InjectiveResult> solveFrom(const Eigen::MatrixX2d& start, const std::vector<Eigen::Matrix2d>& targets,
                                     const JobContext& context = JobContext::none());

@@ -1,0 +1,122 @@
+// bench_reconstruct_eval: issue 5's accuracy figures for a reconstruction of a synthetic folio.
+// The similarity between the reconstruction's frame and the truth's comes from the registered
+// camera centres (Umeyama, matched by image name); its scale is the metric scale error. Then:
+// RMS and 95th-percentile distance of the sheet's vertices to the true sheet, and the share of
+// the true sheet's area within 1 mm of the result (true vertices, area-weighted).
+// Usage: bench_reconstruct_eval RUN_DIR FOLIO_DIR
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <vector>
+
+#include "dense_truth.h"
+#include "recto/mesh/mesh_io.h"
+#include "recto/reconstruct/colmap_model.h"
+
+using namespace recto;
+namespace fs = std::filesystem;
+
+int main(int argc, char** argv) {
+  if (argc < 3) {
+    std::fprintf(stderr, "usage: bench_reconstruct_eval RUN_DIR FOLIO_DIR\n");
+    return 2;
+  }
+  const fs::path run = argv[1], folio = argv[2];
+  auto ours = reconstruct::readColmapModel(run / "sparse");
+  auto truth = reconstruct::readColmapModel(folio / "truth");
+  auto sheet = mesh::readMesh(run / "mesh" / "sheet.ply");
+  auto trueSheet = mesh::readPly(folio / "truth" / "mesh.ply");
+  if (!ours || !truth || !sheet || !trueSheet) {
+    std::fprintf(stderr, "bench_reconstruct_eval: cannot read the run or the truth\n");
+    return 2;
+  }
+  std::map<std::string, Eigen::Vector3d> trueCentres;
+  for (const auto& c : truth->cameras) trueCentres[c.imageName] = c.centre();
+  std::vector<Eigen::Vector3d> from, to;
+  for (const auto& c : ours->cameras) {
+    if (auto it = trueCentres.find(c.imageName); it != trueCentres.end()) {
+      from.push_back(c.centre());
+      to.push_back(it->second);
+    }
+  }
+  Eigen::Matrix3Xd A(3, Eigen::Index(from.size())), B(3, Eigen::Index(to.size()));
+  for (std::size_t i = 0; i < from.size(); ++i) {
+    A.col(Eigen::Index(i)) = from[i];
+    B.col(Eigen::Index(i)) = to[i];
+  }
+  const Eigen::Matrix4d T = Eigen::umeyama(A, B, true);
+  const double scale = T.block<3, 3>(0, 0).determinant() > 0 ? std::cbrt(T.block<3, 3>(0, 0).determinant()) : 0.0;
+  double cameraRms = 0;
+  for (std::size_t i = 0; i < from.size(); ++i) {
+    cameraRms += ((T.block<3, 3>(0, 0) * from[i] + T.block<3, 1>(0, 3)) - to[i]).squaredNorm();
+  }
+  cameraRms = std::sqrt(cameraRms / double(from.size()));
+
+  Eigen::MatrixX3d V = sheet->V;
+  for (Eigen::Index v = 0; v < V.rows(); ++v) {
+    V.row(v) = (T.block<3, 3>(0, 0) * V.row(v).transpose() + T.block<3, 1>(0, 3)).transpose();
+  }
+  const reconstruct::test::MeshDistance toTruth(trueSheet->V, trueSheet->F, 10.0);
+  // Refine the camera alignment by rigid ICP of the sheet onto the true sheet (the cameras are
+  // far from the sheet, so a small rotation error of their fit shifts the sheet by millimetres).
+  for (int iteration = 0; iteration < 30; ++iteration) {
+    std::vector<Eigen::Vector3d> p, q;
+    for (Eigen::Index v = 0; v < V.rows(); ++v) {
+      int face = -1;
+      const double dist = toTruth.distance(V.row(v).transpose(), &face);
+      if (face < 0 || !(dist < 5.0)) continue;
+      p.push_back(V.row(v).transpose());
+      q.push_back(reconstruct::test::closestOnTriangle(V.row(v).transpose(), trueSheet->V.row(trueSheet->F(face, 0)),
+                                                       trueSheet->V.row(trueSheet->F(face, 1)),
+                                                       trueSheet->V.row(trueSheet->F(face, 2))));
+    }
+    if (p.size() < 3) break;
+    Eigen::Matrix3Xd P(3, Eigen::Index(p.size())), Q(3, Eigen::Index(q.size()));
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      P.col(Eigen::Index(i)) = p[i];
+      Q.col(Eigen::Index(i)) = q[i];
+    }
+    const Eigen::Matrix4d R = Eigen::umeyama(P, Q, false);
+    for (Eigen::Index v = 0; v < V.rows(); ++v) {
+      V.row(v) = (R.block<3, 3>(0, 0) * V.row(v).transpose() + R.block<3, 1>(0, 3)).transpose();
+    }
+  }
+  // Distances beyond the search grid (10 mm) count as 10 mm: stray pieces, not the sheet.
+  std::vector<double> d;
+  double sq = 0;
+  int far = 0;
+  for (Eigen::Index v = 0; v < V.rows(); ++v) {
+    const double dist = toTruth.distance(V.row(v).transpose());
+    far += !(dist < 10.0);
+    d.push_back(std::min(dist, 10.0));
+    sq += d.back() * d.back();
+  }
+  const reconstruct::test::MeshDistance toOurs(V, sheet->F, 10.0);
+  double area = 0, within = 0;
+  const Eigen::VectorXd areas = [&] {
+    Eigen::VectorXd a = Eigen::VectorXd::Zero(trueSheet->V.rows());
+    for (Eigen::Index f = 0; f < trueSheet->F.rows(); ++f) {
+      const Eigen::Vector3d p = trueSheet->V.row(trueSheet->F(f, 0)), q = trueSheet->V.row(trueSheet->F(f, 1)),
+                            r = trueSheet->V.row(trueSheet->F(f, 2));
+      const double third = (q - p).cross(r - p).norm() / 6.0;
+      for (int k = 0; k < 3; ++k) a(trueSheet->F(f, k)) += third;
+    }
+    return a;
+  }();
+  for (Eigen::Index v = 0; v < trueSheet->V.rows(); ++v) {
+    area += areas(v);
+    if (toOurs.distance(trueSheet->V.row(v).transpose()) <= 1.0) within += areas(v);
+  }
+  std::printf("cameras matched %zu, camera centre RMS after alignment %.3f mm\n", from.size(), cameraRms);
+  std::printf("metric scale error %.2f %% (alignment scale %.5f)\n", (1.0 / scale - 1.0) * 100.0, scale);
+  std::printf("sheet: %lld vertices, RMS distance to the true sheet %.3f mm, median %.3f mm, 95th %.3f mm\n",
+              static_cast<long long>(V.rows()), std::sqrt(sq / double(d.size())), reconstruct::test::quantile(d, 0.5),
+              reconstruct::test::quantile(d, 0.95));
+  std::printf("vertices farther than 10 mm from the true sheet: %d\n", far);
+  std::printf("true sheet area within 1 mm of the result: %.1f %%\n", 100.0 * within / area);
+  return 0;
+}

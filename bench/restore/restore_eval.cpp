@@ -1,0 +1,87 @@
+// bench_restore_eval: issue 7's metric table for one synthetic folio. Restores truth/folio.obj
+// with automatic constraints (and, for reference, with constraints derived from the truth), runs
+// the global LSCM of the same mesh, and measures all three against truth/mesh.ply's flat_x/flat_y
+// and page.json (restore_metrics.h). Usage: bench_restore_eval FOLIO_DIR [--out DIR]
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <string>
+
+#include "recto/mesh/mesh_io.h"
+#include "recto/restore/auto_constraints.h"
+#include "recto/restore/flat_raster.h"
+#include "recto/restore/restoration.h"
+#include "recto/restore/restore_metrics.h"
+
+namespace fs = std::filesystem;
+using namespace recto;
+
+namespace {
+
+void row(const char* method, const restore::RestoreMetrics& m, double seconds) {
+  std::printf("| %-22s | %6.2f %% | %6.2f %% | %7.3f | %7.3f | %6.2f %% | %5d | %6.1f |\n", method, m.rmsErrorPercentWidth,
+              m.textBlockRmsErrorPercentWidth, m.baselineRmsXHeight, m.parallelismDeg, m.xHeightCv * 100, m.flipped,
+              seconds);
+}
+
+int fail(const std::string& what, const Error& e) {
+  std::cerr << "bench_restore_eval: " << what << ": " << e.message << "\n";
+  return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::cerr << "usage: bench_restore_eval FOLIO_DIR\n";
+    return 2;
+  }
+  const fs::path folio = argv[1];
+  auto truth = restore::readSyntheticTruth(folio / "truth");
+  if (!truth) return fail("truth", truth.error());
+  auto mesh = mesh::readObj(folio / "truth" / "folio.obj");
+  if (!mesh) return fail("mesh", mesh.error());
+  auto texture = restore::loadTexture(*mesh, folio / "truth");
+  if (!texture) return fail("texture", texture.error());
+
+  std::printf("%s: %lld triangles\n\n", folio.string().c_str(), static_cast<long long>(mesh->F.rows()));
+  std::printf("| method                 | RMS/width | text block | baselines (xh) | parallel (°) | x-height CV | flipped | s |\n");
+  std::printf("|---|---|---|---|---|---|---|---|\n");
+  auto t0 = std::chrono::steady_clock::now();
+  Eigen::MatrixX2d lscmUv;
+  auto lscm = restore::measureLscm(mesh->V, mesh->F, *truth, &lscmUv);
+  if (!lscm) return fail("LSCM", lscm.error());
+  row("global LSCM", *lscm, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+
+  struct Source {
+    const char* name;
+    bool automatic;
+  };
+  for (const Source source : {Source{"Recto, --auto", true}, Source{"Recto, truth constraints", false}}) {
+    t0 = std::chrono::steady_clock::now();
+    Result<restore::ConstraintSet> set = source.automatic
+                                             ? restore::detectConstraints(*mesh, *texture)
+                                             : restore::constraintsFromTruth(mesh->V, mesh->F, *truth);
+    if (!set) {
+      std::printf("| %-22s | failed: %s |\n", source.name, set.error().message.c_str());
+      continue;
+    }
+    auto restorer = restore::Restorer::create(mesh->V, mesh->F);
+    if (!restorer) return fail("restorer", restorer.error());
+    if (auto s = restorer->setConstraints(*set); !s) {
+      std::printf("| %-22s | refused: %s |\n", source.name, s.error().message.c_str());
+      continue;
+    }
+    auto solved = restorer->solve();
+    if (!solved) {
+      std::printf("| %-22s | failed: %s |\n", source.name, solved.error().message.c_str());
+      continue;
+    }
+    auto metrics = restore::measureRestoration(mesh->F, solved->uv, *truth);
+    if (!metrics) return fail("metrics", metrics.error());
+    row(source.name, *metrics, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    std::printf("|   (%zu lines, %zu scale samples) |\n", set->lines.size(), set->scales.size());
+  }
+  return 0;
+}

@@ -1,0 +1,84 @@
+#pragma once
+/// Surface from the dense points: screened Poisson reconstruction (Kazhdan & Hoppe 2013) by
+/// COLMAP's `poisson_mesher`, run as a child process, then trimmed to where the points are.
+///
+/// Why COLMAP's mesher and not CGAL's Poisson_reconstruction_function: COLMAP ships Kazhdan's
+/// screened, adaptive-octree PoissonRecon, multi-threaded, which meshes a few hundred thousand
+/// points at depth 10 in seconds on two cores; CGAL 5.5's implementation solves the unscreened
+/// equation on a refined Delaunay triangulation and then runs a separate surface mesher, single
+/// threaded, and without screening it pulls open, thin sheets away from the points near their
+/// edges (CGAL's speed was not measured here). COLMAP is already a
+/// dependency (structure from motion). Its own density trim is switched off (it can remove
+/// nearly everything on evenly dense points); Recto trims by distance to and density of the
+/// input points instead, which does not depend on PoissonRecon's sampling-density estimate.
+#include <filesystem>
+#include <string>
+
+#include "recto/core/job_context.h"
+#include "recto/core/result.h"
+#include "recto/mesh/triangle_mesh.h"
+
+namespace recto::reconstruct {
+
+/// Options of trimToPoints.
+struct PointTrimOptions {
+  /// Faces with a vertex farther than this many point spacings from every input point are
+  /// removed (default 3): Poisson's closed surface away from the data, membranes over holes.
+  double maxDistanceSpacings = 3.0;
+  /// Faces with a vertex that has fewer input points than this within `densityRadiusSpacings`
+  /// spacings are removed (default 3 within 4 spacings, where an evenly sampled surface has
+  /// about 50 and a random one still over 10): thin fringes of stray points (0: no
+  /// density test).
+  int minNeighbours = 3;
+  double densityRadiusSpacings = 4.0;
+  [[nodiscard]] Status Check() const;
+};
+
+/// Options of meshPointCloud; bound to `recto-cli mesh` flags.
+struct SurfaceMeshOptions {
+  /// The colmap executable (default "colmap", looked up in PATH).
+  std::string colmapExecutable = "colmap";
+  /// Octree depth (default 0: chosen so that a voxel is about `voxelSpacings` point spacings
+  /// over the cloud's extent, clamped to 6–12).
+  int depth = 0;
+  /// Voxel size in point spacings for the automatic depth (default 1.5).
+  double voxelSpacings = 1.5;
+  /// Screening weight: how strongly the surface is pulled through the points (default 1).
+  double pointWeight = 1.0;
+  /// Threads for PoissonRecon (default 0: all cores).
+  int threads = 0;
+  /// Trimming of the Poisson surface.
+  PointTrimOptions trim;
+  [[nodiscard]] Status Check() const;
+};
+
+/// What meshPointCloud produced.
+struct SurfaceMeshResult {
+  mesh::TriangleMesh mesh;   ///< trimmed surface in the cloud's units, colour of the nearest point
+  double pointSpacing = 0;   ///< median nearest-neighbour distance of the cloud, its units
+  int depth = 0;             ///< octree depth used
+  Eigen::Index poissonFaces = 0;  ///< faces before trimming
+  std::filesystem::path logFile;  ///< COLMAP's output
+  double seconds = 0;
+};
+
+/// Median distance from a point to its nearest neighbour (over a sample of up to 20,000
+/// points), in the cloud's units; 0 for fewer than two distinct points.
+double medianPointSpacing(const Eigen::MatrixX3d& points);
+
+/// Removes faces of `surface` that lie far from the input points or where they are sparse (see
+/// PointTrimOptions), then the vertices no face uses; gives each remaining vertex the colour of
+/// its nearest input point when the cloud has colours. `spacing` as medianPointSpacing.
+mesh::TriangleMesh trimToPoints(const mesh::TriangleMesh& surface, const mesh::TriangleMesh& cloud, double spacing,
+                                const PointTrimOptions& options);
+
+/// Meshes an oriented point cloud (cloud.V positions, cloud.N unit normals pointing out of the
+/// surface towards the cameras, cloud.C colours optional; any unit) into `workFolder`
+/// (points.ply, poisson.ply, log/poisson.log). Errors: BadInput for an empty cloud, missing or
+/// non-finite normals or a cloud without extent; NotFound when COLMAP is not installed;
+/// Internal when it fails (with the log's last line); BadInput when trimming leaves nothing.
+Result<SurfaceMeshResult> meshPointCloud(const mesh::TriangleMesh& cloud, const std::filesystem::path& workFolder,
+                                         const SurfaceMeshOptions& options,
+                                         const JobContext& context = JobContext::none());
+
+}  // namespace recto::reconstruct

@@ -1,0 +1,257 @@
+#include "recto/reconstruct/reconstruction_pipeline.h"
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+
+#include "recto/core/durable_file.h"
+#include "recto/core/log.h"
+#include "recto/core/sha256.h"
+#include "recto/mesh/mesh_io.h"
+#include "recto/reconstruct/sheet_texture.h"
+
+namespace recto::reconstruct {
+namespace fs = std::filesystem;
+
+Status ReconstructionOptions::Check() const {
+  for (const Status& s : {sfm.Check(), checker.Check(), dense.Check(), surface.Check(), cleanup.Check(),
+                          views.Check(), texture.Check()}) {
+    if (!s) return s;
+  }
+  if (knownDistance && !(knownDistance->distanceMm > 0 && (knownDistance->a - knownDistance->b).norm() > 0)) {
+    return Error{ErrorCode::BadInput, "the known distance needs two different points and a positive length in mm"};
+  }
+  return {};
+}
+
+fs::path stagingFolderFor(const fs::path& outFolder) {
+  const fs::path out = outFolder.lexically_normal();
+  const fs::path name = out.has_filename() ? out.filename() : out.parent_path().filename();
+  const fs::path parent = out.has_filename() ? out.parent_path() : out.parent_path().parent_path();
+  return parent / ("." + name.string() + ".partial");
+}
+
+std::string ReconstructionReport::json() const {
+  nlohmann::json steps = nlohmann::json::object();
+  double total = 0;
+  for (const auto& [name, seconds] : stepSeconds) {
+    steps[name] = seconds;
+    total += seconds;
+  }
+  nlohmann::json j = {
+      {"format", "recto-reconstruction/1"},
+      {"colmap_version", colmapVersion},
+      {"images", images},
+      {"registered_images", registeredImages},
+      {"sparse_points", sparsePoints},
+      {"dense_points", densePoints},
+      {"triangles", triangles},
+      {"mean_reprojection_error_px", reprojectionErrorPx},
+      {"scale",
+       {{"method", scale.method},
+        {"mm_per_unit", scale.mmPerUnit},
+        {"relative_uncertainty", scale.relativeUncertainty},
+        {"views", scale.views},
+        {"rms_reprojection_px", scale.rmsReprojectionPx}}},
+      {"frame", tableFound ? "mm, table plane z = 0, z up" : "mm, COLMAP's orientation"},
+      {"cleanup",
+       {{"table_faces", cleanup.tableFaces},
+        {"checker_faces", cleanup.checkerFaces},
+        {"stray_components", cleanup.strayComponents},
+        {"holes_filled", cleanup.holesFilled},
+        {"holes_kept", cleanup.holesKept},
+        {"handles_cut", cleanup.handlesCut},
+        {"disc", cleanup.disc}}},
+      {"texture", {{"atlas", {atlasWidth, atlasHeight}}, {"texels_per_mm", texelsPerMm}}},
+      {"seconds", steps},
+      {"total_seconds", total},
+      {"outputs", outputHashes},
+  };
+  return j.dump(2) + "\n";
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+mesh::TriangleMesh cloudAsMesh(const DenseCloud& cloud) {
+  mesh::TriangleMesh m;
+  m.V = cloud.points;
+  m.N = cloud.normals;
+  m.C = cloud.colours;
+  m.F.resize(0, 3);
+  return m;
+}
+
+// Every file under `folder`, relative to it, with its SHA-256 (the paradata of the run).
+Result<std::map<std::string, std::string>> hashOutputs(const fs::path& folder) {
+  std::map<std::string, std::string> hashes;
+  std::error_code ec;
+  for (auto it = fs::recursive_directory_iterator(folder, ec); !ec && it != fs::recursive_directory_iterator();
+       it.increment(ec)) {
+    if (!it->is_regular_file()) continue;
+    const std::string rel = fs::relative(it->path(), folder).generic_string();
+    if (rel.rfind("log/", 0) == 0 || rel == "report.json") continue;
+    auto hash = sha256File(it->path());
+    if (!hash) return hash.error();
+    hashes[rel] = *hash;
+  }
+  if (ec) return Error{ErrorCode::Io, "cannot list " + folder.string() + ": " + ec.message()};
+  return hashes;
+}
+
+Status prepareFolders(const fs::path& outFolder, const fs::path& staging) {
+  std::error_code ec;
+  if (fs::exists(outFolder, ec) && !fs::is_empty(outFolder, ec)) {
+    return Error{ErrorCode::Conflict, outFolder.string() + " already holds a reconstruction; choose a new folder"};
+  }
+  // A staging folder left by a killed run is only ever a half result: start afresh.
+  fs::remove_all(staging, ec);
+  if (ec) return Error{ErrorCode::Io, "cannot remove the old partial run " + staging.string() + ": " + ec.message()};
+  for (const char* sub : {"sparse", "dense", "mesh", "log"}) {
+    fs::create_directories(staging / sub, ec);
+    if (ec) return Error{ErrorCode::Io, "cannot create " + (staging / sub).string() + ": " + ec.message()};
+  }
+  return {};
+}
+
+// The scale of the run: the colour checker, else the user's two points, else (if allowed) none.
+Result<MetricScale> findScale(const SparseModel& model, const fs::path& imageFolder, const ReconstructionOptions& options,
+                              const JobContext& context) {
+  auto checker = scaleFromColourChecker(model, imageFolder, options.checker, context);
+  if (checker) return checker;
+  if (checker.error().code == ErrorCode::Cancelled) return checker.error();
+  log::warning("reconstruct", "colour checker: " + checker.error().message);
+  if (options.knownDistance) {
+    return scaleFromKnownDistance(options.knownDistance->a, options.knownDistance->b, options.knownDistance->distanceMm);
+  }
+  if (options.requireScale) {
+    return Error{ErrorCode::BadInput, "no metric scale: " + checker.error().message +
+                                          "; photograph the colour checker in the overview images, or give two "
+                                          "points with a known distance"};
+  }
+  MetricScale none;
+  none.method = "none";
+  return none;
+}
+
+}  // namespace
+
+Result<ReconstructionReport> reconstructSide(const fs::path& imageFolder, const fs::path& outFolder,
+                                             const ReconstructionOptions& options, const JobContext& context) {
+  if (auto s = options.Check(); !s) return s.error();
+  std::error_code ec;
+  if (!fs::is_directory(imageFolder, ec)) return Error{ErrorCode::NotFound, imageFolder.string() + ": no such folder"};
+  const fs::path staging = stagingFolderFor(outFolder);
+  if (auto s = prepareFolders(outFolder, staging); !s) return s.error();
+  ReconstructionReport report;
+  auto step = [&](const char* name, Clock::time_point t0) { report.stepSeconds.emplace_back(name, secondsSince(t0)); };
+
+  // 1. Structure from motion, in COLMAP's own units and frame.
+  auto t0 = Clock::now();
+  auto version = colmapVersion(options.sfm.colmapExecutable, staging / "log" / "colmap-version.log");
+  if (!version) return version.error();
+  report.colmapVersion = *version;
+  auto sfm = runColmapSfm(imageFolder, staging / "colmap", options.sfm, context.slice(0.0, 0.25));
+  if (!sfm) return sfm.error();
+  step("sfm", t0);
+  report.images = sfm->inputImages;
+  report.registeredImages = sfm->registeredImages;
+  report.sparsePoints = Eigen::Index(sfm->model.points.size());
+  report.reprojectionErrorPx = sfm->model.meanReprojectionError();
+  SparseModel model = std::move(sfm->model);
+
+  // 2. Metric scale; everything after this is in millimetres.
+  t0 = Clock::now();
+  auto scale = findScale(model, imageFolder, options, context.slice(0.25, 0.3));
+  if (!scale) return scale.error();
+  report.scale = *scale;
+  const Similarity toMm = metricFrame(scale->mmPerUnit);
+  applySimilarity(toMm, model);
+  step("scale", t0);
+
+  // 3. Dense stereo.
+  t0 = Clock::now();
+  auto dense = denseStereo(model, imageFolder, options.dense, context.slice(0.3, 0.65));
+  if (!dense) return dense.error();
+  mesh::TriangleMesh cloud = cloudAsMesh(*dense);
+  report.densePoints = cloud.V.rows();
+  step("dense", t0);
+
+  // 4. Poisson surface, trimmed to the points.
+  t0 = Clock::now();
+  context.progress(0.65, "meshing");
+  auto surface = meshPointCloud(cloud, staging / "mesh" / "poisson", options.surface, context.slice(0.65, 0.75));
+  if (!surface) return surface.error();
+  step("mesh", t0);
+
+  // 5. Clean-up to one disc-shaped sheet, without table and checker.
+  t0 = Clock::now();
+  SheetCleanupOptions cleanupOptions = options.cleanup;
+  if (scale->method != "two points" && scale->method != "none") {
+    for (const Eigen::Vector3d& corner : scale->checkerCorners) cleanupOptions.checkerCorners.push_back(toMm.apply(corner));
+  }
+  auto cleaned = cleanUpSheet(surface->mesh, cleanupOptions, context.slice(0.75, 0.8));
+  if (!cleaned) return cleaned.error();
+  report.cleanup = cleaned->report;
+  mesh::TriangleMesh sheet = std::move(cleaned->sheet);
+  mesh::TriangleMesh poisson = std::move(surface->mesh);
+  // Turn the frame so the table is z = 0 with z up, as the synthetic truth and the viewer expect.
+  if (cleaned->report.table.inliers > 0) {
+    report.tableFound = true;
+    const Similarity level = metricFrame(1.0, cleaned->report.table.normal, cleaned->report.table.offset);
+    applySimilarity(level, model);
+    applySimilarity(level, cloud);
+    applySimilarity(level, poisson);
+    applySimilarity(level, sheet);
+  }
+  report.triangles = sheet.F.rows();
+  step("clean", t0);
+
+  // Intermediate results, in the final frame.
+  t0 = Clock::now();
+  if (auto s = writeColmapModelText(staging / "sparse", model); !s) return s.error();
+  DenseCloud fused = std::move(dense).value();
+  fused.points = cloud.V;
+  fused.normals = cloud.N;
+  if (auto s = writeDenseCloudPly(staging / "dense" / "fused.ply", fused); !s) return s.error();
+  if (auto s = mesh::writePly(staging / "mesh" / "surface.ply", poisson); !s) return s.error();
+  if (auto s = mesh::writePly(staging / "mesh" / "sheet.ply", sheet); !s) return s.error();
+
+  // 6. Texture and provenance.
+  auto seen = seeSheet(sheet.V, sheet.F, model.cameras, options.views, context.slice(0.8, 0.85));
+  if (!seen) return seen.error();
+  auto textured = textureSheet(sheet, model.cameras, *seen, imageFolder, staging, options.texture,
+                               context.slice(0.85, 1.0));
+  if (!textured) return textured.error();
+  report.atlasWidth = textured->atlasWidth;
+  report.atlasHeight = textured->atlasHeight;
+  report.texelsPerMm = textured->texelsPerMm;
+  step("texture", t0);
+
+  // COLMAP's working files are not part of the result; its logs are.
+  for (const auto& entry : fs::directory_iterator(staging / "colmap" / "log", ec)) {
+    fs::rename(entry.path(), staging / "log" / entry.path().filename(), ec);
+  }
+  if (fs::exists(surface->logFile, ec)) fs::rename(surface->logFile, staging / "log" / "poisson.log", ec);
+  fs::remove_all(staging / "colmap", ec);
+  fs::remove_all(staging / "mesh" / "poisson", ec);
+
+  auto hashes = hashOutputs(staging);
+  if (!hashes) return hashes.error();
+  report.outputHashes = std::move(hashes).value();
+  if (auto s = writeFileDurably(staging / "report.json", report.json()); !s) return s.error();
+  if (context.stopRequested()) return Error{ErrorCode::Cancelled, "the reconstruction was stopped"};
+  fs::remove(outFolder, ec);  // an empty folder the caller made
+  fs::rename(staging, outFolder, ec);
+  if (ec) return Error{ErrorCode::Io, "cannot move " + staging.string() + " to " + outFolder.string() + ": " + ec.message()};
+  if (auto s = syncDirectory(outFolder.parent_path().empty() ? fs::path(".") : outFolder.parent_path()); !s) {
+    return s.error();
+  }
+  context.progress(1.0, "done");
+  return report;
+}
+
+}  // namespace recto::reconstruct

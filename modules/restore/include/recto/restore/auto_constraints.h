@@ -1,0 +1,60 @@
+#pragma once
+/// The automatic mode of the restoration constraints (`recto-cli restore --auto`): on the
+/// textured mesh alone, the text-aligned LSCM image (text_image.h), every baseline traced
+/// (baseline_tracer.h), a letter template cut from the folio or given, its multi-scale NCC
+/// detections (letter_size.h) and the spacing of neighbouring baselines, turned into a
+/// ConstraintSet. All scales are surface lengths (the LSCM image's per-face Jacobian converts
+/// image lengths), relative to one common factor:
+///  - Letter: along, across = the template's horizontal, vertical scale at the letter;
+///    xHeightMm = across × template x-height (surface mm).
+///  - LinePitch: across = surface distance between neighbouring baselines divided by the
+///    sheet's median pitch-to-x-height ratio times the template x-height, so it is in the
+///    same unit as the Letter across (pitch/x-height is a constant of the book's ruling).
+#include <string>
+#include <vector>
+
+#include "recto/core/job_context.h"
+#include "recto/core/result.h"
+#include "recto/mesh/triangle_mesh.h"
+#include "recto/restore/baseline_tracer.h"
+#include "recto/restore/constraints.h"
+#include "recto/restore/flat_raster.h"
+#include "recto/restore/letter_size.h"
+#include "recto/restore/text_image.h"
+
+namespace recto::restore {
+
+/// Options of detectConstraints.
+struct AutoConstraintOptions {
+  TextImageOptions textImage;        ///< working resolution and orientation search
+  BaselineTracerOptions tracer;      ///< dynamic-programming tracer
+  LetterSizeOptions letters;         ///< template building and NCC detection
+  double pointSpacingMm = 10.0;      ///< spacing of a TextLine's points (LSCM mm ≈ surface mm); denser lines over-constrain the inversion
+  double pitchSpacingMm = 8.0;       ///< spacing of LinePitch samples along each line
+  std::vector<LetterTemplate> templates;  ///< reuse these (the first is used); empty: cut one from the folio
+  std::string source;                ///< recorded in a template cut from this folio
+  [[nodiscard]] Status Check() const;
+};
+
+/// Everything the automatic mode found, for inspection and tests.
+struct AutoConstraintDetails {
+  ConstraintSet constraints;
+  TextImage image;
+  WritingScale scale;                     ///< in text-image pixels
+  std::vector<TracedBaseline> baselines;  ///< in text-image pixels, as constraints.lines
+  LetterTemplate letter;                  ///< the template used
+  std::vector<LetterDetection> letters;   ///< as the Letter samples, in order
+};
+
+/// The whole automatic mode with its intermediate results. BadInput when the mesh cannot be
+/// flattened or holds no measurable writing; Cancelled when stopped.
+Result<AutoConstraintDetails> detectConstraintsDetailed(const mesh::TriangleMesh& mesh, const TextureImage& texture,
+                                                        const AutoConstraintOptions& options = {},
+                                                        const JobContext& context = JobContext::none());
+
+/// The constraints of detectConstraintsDetailed.
+Result<ConstraintSet> detectConstraints(const mesh::TriangleMesh& mesh, const TextureImage& texture,
+                                        const AutoConstraintOptions& options = {},
+                                        const JobContext& context = JobContext::none());
+
+}  // namespace recto::restore

@@ -1,0 +1,109 @@
+#pragma once
+/// The image the writing detectors read: the global LSCM of the sheet rendered as grey at a
+/// working resolution, rotated so the text runs along +u (left to right, lines top to bottom
+/// with v down), with the mapping pixel → surface point kept. The LSCM map is conformal but
+/// neither metric nor isometric, so every length measured in it is converted to the surface
+/// with the map's per-face Jacobian (surfaceScale).
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "recto/core/job_context.h"
+#include "recto/core/result.h"
+#include "recto/mesh/triangle_mesh.h"
+#include "recto/restore/flat_raster.h"
+
+namespace recto::restore {
+
+/// A grey image with a validity mask: brightness in [0, 1] (parchment ≈ 1, ink dark) and
+/// mask 1 where there is material. Pixel (x, y) is value[y * width + x], y down.
+struct GreyImage {
+  int width = 0;
+  int height = 0;
+  std::vector<float> value;
+  std::vector<std::uint8_t> mask;
+  [[nodiscard]] bool inside(int x, int y) const { return x >= 0 && y >= 0 && x < width && y < height; }
+  [[nodiscard]] float at(int x, int y) const { return value[std::size_t(y) * width + x]; }
+  [[nodiscard]] bool valid(int x, int y) const { return inside(x, y) && mask[std::size_t(y) * width + x] != 0; }
+  /// Bilinear brightness at a pixel position (centres at +0.5), 1 (no ink) outside.
+  [[nodiscard]] double sample(double x, double y) const;
+};
+
+/// Reads any image OpenImageIO can open as grey brightness (mask all ones), for running the
+/// detectors on plain photographs. BadInput when it cannot be read.
+Result<GreyImage> loadGreyImage(const std::filesystem::path& path);
+
+/// Divides brightness by a smooth background (Gaussian of `sigmaPx` over valid pixels), so
+/// scorch, stains and shading do not read as ink; the result is clamped to [0, 1] and
+/// invalid pixels become 1.
+GreyImage flattenBackground(const GreyImage& image, double sigmaPx);
+
+/// Options of the text orientation search (DESIGN.md, text orientation field: rotate in
+/// steps, maximise the variance of the row-projection profile).
+struct OrientationOptions {
+  double stepDeg = 1.0;         ///< angle step of the search over a half turn
+  double tileSizePx = 600.0;    ///< profiles are taken on square tiles of this size, so curved
+                                ///< lines still give sharp local profiles; their variances add
+  double periodPx = 40.0;       ///< about the line pitch: the profile is high-passed at ~2 pitches
+  [[nodiscard]] Status Check() const;
+};
+
+/// The text direction of an image: the angle θ (radians, image frame x right, y down) such
+/// that the writing runs along (cos θ, sin θ), left to right and upright (the half-turn
+/// ambiguity of the profile is resolved by the ascender/descender asymmetry: Latin writing
+/// has more ink above its x-band than below).
+double dominantTextAngle(const GreyImage& image, const OrientationOptions& options = {});
+
+/// Rotates an image by −θ about its centre into a new canvas that holds all of it, so text
+/// at angle θ becomes horizontal. `rotation` returns the 2×3 affine map from output pixels to
+/// input pixels. Invalid (mask 0) outside the source.
+GreyImage rotateImage(const GreyImage& image, double angleRad, Eigen::Matrix<double, 2, 3>* rotation = nullptr);
+
+/// The scale of the writing in a text-aligned image, in pixels.
+struct WritingScale {
+  double linePitchPx = 0;  ///< distance between neighbouring baselines
+  double xHeightPx = 0;    ///< median height of the x-band letters
+};
+
+/// Estimates line pitch (autocorrelation of tile row profiles of ink) and x-height (median
+/// height of glyph-sized ink components) of a text-aligned image. BadInput when the image
+/// holds no measurable writing.
+Result<WritingScale> estimateWritingScale(const GreyImage& image);
+
+/// Options of makeTextImage.
+struct TextImageOptions {
+  double pixelsPerMm = 10.0;     ///< working resolution of the LSCM image (x-height ~3.4 mm → ~30 px)
+  double backgroundSigmaMm = 4.0;  ///< background flattening (scorch, stains)
+  OrientationOptions orientation;  ///< tile size and period are set from pixelsPerMm when left at 0
+  [[nodiscard]] Status Check() const;
+};
+
+/// The text-aligned LSCM image of a sheet and its mapping to the surface.
+struct TextImage {
+  Eigen::MatrixX2d uv;     ///< #V×2 the rotated LSCM map (mm of the LSCM frame): text along +u, v down the page
+  FlatRaster raster;       ///< the texture through uv, with face map
+  GreyImage grey;          ///< background-flattened brightness of raster, mask = alpha
+  double rotationRad = 0;  ///< angle of the text in the unrotated LSCM raster (before alignment)
+  /// Per face: surface mm per uv mm along u (column 0) and along v (column 1).
+  Eigen::MatrixX2d surfaceScale;
+  /// The surface point under a pixel position, or nullopt off the sheet.
+  [[nodiscard]] std::optional<param::SurfacePoint> surfacePoint(const Eigen::MatrixX3i& F, const Eigen::Vector2d& pixel) const {
+    return surfacePointAt(raster, F, uv, pixel);
+  }
+  /// Surface mm per image pixel along x and y at a pixel position (nullopt off the sheet).
+  [[nodiscard]] std::optional<Eigen::Vector2d> surfacePerPixel(const Eigen::Vector2d& pixel) const;
+};
+
+/// Computes the global LSCM of `mesh`, renders it at options.pixelsPerMm, finds the text
+/// direction and re-renders rotated so the text runs along +u. BadInput for a mesh LSCM
+/// rejects (not a disc) or without texture; Cancelled when stopped.
+Result<TextImage> makeTextImage(const mesh::TriangleMesh& mesh, const TextureImage& texture,
+                                const TextImageOptions& options = {}, const JobContext& context = JobContext::none());
+
+/// Per face (#F×2): surface length per flat length along u and along v of the flat map `uv`.
+Eigen::MatrixX2d flatToSurfaceScale(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, const Eigen::MatrixX2d& uv);
+
+}  // namespace recto::restore

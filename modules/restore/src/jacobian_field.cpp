@@ -1,0 +1,320 @@
+#include "recto/restore/jacobian_field.h"
+
+#include <Eigen/Geometry>
+#include <Eigen/LU>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <optional>
+#include <string>
+
+#include "recto/mesh/topology.h"
+#include "recto/param/direction_field.h"
+#include "recto/param/harmonic.h"
+#include "recto/param/triangle_frames.h"
+
+namespace recto::restore {
+namespace {
+
+double median(std::vector<double> v) {
+  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
+  const auto mid = v.begin() + std::ptrdiff_t(v.size() / 2);
+  std::nth_element(v.begin(), mid, v.end());
+  if (v.size() % 2 == 1) return *mid;
+  const double upper = *mid;
+  return 0.5 * (upper + *std::max_element(v.begin(), mid));
+}
+
+bool validPoint(const SurfacePoint& p, Eigen::Index faces) { return p.face >= 0 && p.face < faces; }
+
+}  // namespace
+
+Status JacobianFieldOptions::Check() const {
+  if (!(lambda >= 0) || !std::isfinite(lambda)) return Error{ErrorCode::BadInput, "lambda must be a finite number ≥ 0"};
+  return {};
+}
+
+std::vector<Eigen::Matrix2d> JacobianField::targets() const {
+  std::vector<Eigen::Matrix2d> out(std::size_t(direction.rows()));
+  for (Eigen::Index t = 0; t < direction.rows(); ++t) {
+    const double c = direction(t, 0), s = direction(t, 1);
+    Eigen::Matrix2d rt;  // R(γ)ᵀ: rows d and d⊥
+    rt << c, s, -s, c;
+    out[std::size_t(t)] = Eigen::Vector2d(1.0 / alpha(t), 1.0 / beta(t)).asDiagonal() * rt;
+  }
+  return out;
+}
+
+Eigen::Vector3d surfacePosition(const SurfacePoint& point, const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F) {
+  const auto f = F.row(point.face);
+  return point.barycentric[0] * V.row(f[0]).transpose() + point.barycentric[1] * V.row(f[1]).transpose() +
+         point.barycentric[2] * V.row(f[2]).transpose();
+}
+
+struct JacobianFieldSolver::Impl {
+  JacobianFieldOptions options;
+  Eigen::MatrixX3d V;
+  Eigen::MatrixX3i F;
+  param::TriangleFrames frames;
+  Eigen::MatrixX2i edges;
+  Eigen::VectorXd weights;
+  param::DirectionFieldSolver directions;
+  std::vector<int> directionFaces;  // the analysed constrained-face set
+  bool directionsReady = false;
+  int directionAnalyses = 0;
+  // One harmonic solver per field, kept while its constrained vertex set is unchanged.
+  struct Harmonic {
+    param::HarmonicSolver solver;
+    std::vector<int> vertices;
+    bool ready = false;
+  };
+  Harmonic betaField, ratioField;
+
+  Status checkPoints(const ConstraintSet& set) const {
+    for (const auto& l : set.lines) {
+      for (const auto& p : l.points) {
+        if (!validPoint(p, F.rows())) return Error{ErrorCode::BadInput, "line " + l.id + ": face out of range"};
+      }
+    }
+    for (const auto& l : set.verticals) {
+      for (const auto& p : l.points) {
+        if (!validPoint(p, F.rows())) return Error{ErrorCode::BadInput, "vertical " + l.id + ": face out of range"};
+      }
+    }
+    for (const auto& s : set.scales) {
+      if (!validPoint(s.at, F.rows())) return Error{ErrorCode::BadInput, "scale sample " + s.id + ": face out of range"};
+    }
+    return {};
+  }
+
+  /// Adds the tangents of a polyline (central differences of its 3D points) to the faces of its
+  /// points; `rotate` turns them by `sign`·90° about the face normal first.
+  void addTangents(const std::vector<SurfacePoint>& pts, bool rotate, double sign, std::map<int, Eigen::Vector3d>& acc) const {
+    std::vector<Eigen::Vector3d> P;
+    P.reserve(pts.size());
+    for (const auto& p : pts) P.push_back(surfacePosition(p, V, F));
+    for (std::size_t k = 0; k < pts.size(); ++k) {
+      Eigen::Vector3d t = Eigen::Vector3d::Zero();
+      if (k + 1 < pts.size() && (P[k + 1] - P[k]).norm() > 0) t += (P[k + 1] - P[k]).normalized();
+      if (k > 0 && (P[k] - P[k - 1]).norm() > 0) t += (P[k] - P[k - 1]).normalized();
+      const int f = pts[k].face;
+      const Eigen::Vector3d n = frames.normal.row(f).transpose();
+      t -= n * n.dot(t);
+      if (t.norm() == 0) continue;
+      t.normalize();
+      if (rotate) t = sign * n.cross(t);
+      acc[f] += t;
+    }
+  }
+
+  Result<Eigen::MatrixX3d> solveDirections(const std::map<int, Eigen::Vector3d>& acc, const JobContext& context) {
+    std::vector<int> faces;
+    Eigen::MatrixX3d dirs(Eigen::Index(acc.size()), 3);
+    for (const auto& [f, d] : acc) {
+      // In the face's own frame, so the constraint is exactly tangent; opposite tangents that
+      // cancelled leave the face free.
+      const Eigen::Vector2d z(d.dot(frames.e1.row(f).transpose()), d.dot(frames.e2.row(f).transpose()));
+      if (!(z.norm() > 1e-9 * std::max(1.0, d.norm()))) continue;
+      const Eigen::Vector2d w = z.normalized();
+      dirs.row(Eigen::Index(faces.size())) = w.x() * frames.e1.row(f) + w.y() * frames.e2.row(f);
+      faces.push_back(f);
+    }
+    if (faces.empty()) {
+      return Error{ErrorCode::BadInput, "the text direction needs at least one text line or vertical with distinct points"};
+    }
+    dirs.conservativeResize(Eigen::Index(faces.size()), 3);
+    if (!directionsReady || faces != directionFaces) {
+      directionsReady = false;
+      if (auto s = directions.analyze(V, F, faces); !s) return s.error();
+      directionFaces = faces;
+      directionsReady = true;
+      ++directionAnalyses;
+    }
+    if (context.stopRequested()) return Error{ErrorCode::Cancelled, "stopped"};
+    auto r = directions.solve(dirs);
+    if (!r) return r.error();
+    return r->directions;
+  }
+};
+
+JacobianFieldSolver::JacobianFieldSolver(JacobianFieldOptions options) : impl_(std::make_unique<Impl>()) {
+  impl_->options = options;
+}
+JacobianFieldSolver::~JacobianFieldSolver() = default;
+JacobianFieldSolver::JacobianFieldSolver(JacobianFieldSolver&&) noexcept = default;
+JacobianFieldSolver& JacobianFieldSolver::operator=(JacobianFieldSolver&&) noexcept = default;
+
+int JacobianFieldSolver::directionAnalyzeCount() const { return impl_->directionAnalyses; }
+
+Status JacobianFieldSolver::analyze(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F) {
+  if (auto s = impl_->options.Check(); !s) return s;
+  if (V.rows() == 0 || F.rows() == 0 || !V.allFinite()) return Error{ErrorCode::BadInput, "the mesh is empty or not finite"};
+  if (F.minCoeff() < 0 || F.maxCoeff() >= V.rows()) return Error{ErrorCode::BadInput, "face indices out of range"};
+  impl_->V = V;
+  impl_->F = F;
+  impl_->frames = param::triangleFrames(V, F);
+  impl_->edges = mesh::edgeTopology(F, int(V.rows())).edges;
+  impl_->weights = param::restorationEdgeWeights(V, F, impl_->edges, impl_->options.lambda);
+  impl_->directionsReady = false;
+  impl_->betaField.ready = impl_->ratioField.ready = false;
+  return {};
+}
+
+Result<Eigen::MatrixX2d> JacobianFieldSolver::textDirections(const ConstraintSet& set, const JobContext& context) {
+  Impl& m = *impl_;
+  RECTO_CHECK(m.F.rows() > 0, "JacobianFieldSolver::textDirections before analyze");
+  if (auto s = m.checkPoints(set); !s) return s.error();
+  std::map<int, Eigen::Vector3d> acc;
+  for (const auto& l : set.lines) m.addTangents(l.points, false, 1.0, acc);
+  if (!set.verticals.empty()) {
+    // A vertical's sense is not known from the writing: orient each by the lines' field when
+    // there are lines (text direction = tangent turned −90°, i.e. top → bottom rotated to the
+    // right), else take the points as listed top to bottom.
+    std::optional<Eigen::MatrixX3d> linesOnly;
+    if (!acc.empty()) {
+      auto r = m.solveDirections(acc, context);
+      if (!r) return r.error();
+      linesOnly = *r;
+    }
+    for (const auto& v : set.verticals) {
+      std::map<int, Eigen::Vector3d> own;
+      m.addTangents(v.points, true, 1.0, own);
+      double agreement = 0;
+      if (linesOnly) {
+        for (const auto& [f, d] : own) agreement += linesOnly->row(f).dot(d.transpose());
+      }
+      const double sign = agreement < 0 ? -1.0 : 1.0;
+      for (const auto& [f, d] : own) acc[f] += sign * d;
+    }
+  }
+  auto field = m.solveDirections(acc, context);
+  if (!field) return field.error();
+  Eigen::MatrixX2d out(m.F.rows(), 2);
+  for (Eigen::Index t = 0; t < m.F.rows(); ++t) {
+    Eigen::Vector2d d(field->row(t).dot(m.frames.e1.row(t)), field->row(t).dot(m.frames.e2.row(t)));
+    const double n = d.norm();
+    out.row(t) = n > 0 ? (d / n).transpose() : Eigen::RowVector2d(1, 0);
+  }
+  return out;
+}
+
+Status JacobianFieldSolver::scales(const ConstraintSet& set, JacobianField& field, const JobContext& context) {
+  Impl& m = *impl_;
+  RECTO_CHECK(m.F.rows() > 0, "JacobianFieldSolver::scales before analyze");
+  if (auto s = m.checkPoints(set); !s) return s;
+  const auto nearestVertex = [&](const SurfacePoint& p) {
+    int k = 0;
+    p.barycentric.maxCoeff(&k);
+    return m.F(p.face, k);
+  };
+  // Reference x-height and the common factor of the template-relative scales.
+  std::vector<double> xh, ratioToTemplate, pitchAcross, letterAcross;
+  for (const auto& s : set.scales) {
+    if (s.kind == ScaleSample::Kind::Letter && std::isfinite(s.xHeightMm)) xh.push_back(s.xHeightMm);
+    if (s.kind == ScaleSample::Kind::LinePitch && std::isfinite(s.across)) pitchAcross.push_back(s.across);
+    if (s.kind == ScaleSample::Kind::Letter && std::isfinite(s.across)) letterAcross.push_back(s.across);
+  }
+  const double h0 = std::isfinite(set.nominalXHeightMm) ? set.nominalXHeightMm : median(xh);
+  for (const auto& s : set.scales) {
+    if (s.kind == ScaleSample::Kind::Letter && std::isfinite(s.xHeightMm) && std::isfinite(s.across)) {
+      ratioToTemplate.push_back(s.xHeightMm / h0 / s.across);
+    }
+  }
+  double k = 1.0;
+  if (!ratioToTemplate.empty()) {
+    k = median(ratioToTemplate);
+  } else if (!pitchAcross.empty() && !letterAcross.empty()) {
+    k = median(pitchAcross) / median(letterAcross);
+  }
+  // Weighted means of log values per vertex.
+  std::map<int, std::pair<double, double>> betaAcc, ratioAcc;  // vertex → (Σ w·log, Σ w)
+  for (const auto& s : set.scales) {
+    const int v = nearestVertex(s.at);
+    double logBeta = std::numeric_limits<double>::quiet_NaN();
+    switch (s.kind) {
+      case ScaleSample::Kind::Letter:
+        if (std::isfinite(s.xHeightMm) && std::isfinite(h0)) {
+          logBeta = std::log(s.xHeightMm / h0);
+        } else if (std::isfinite(s.across)) {
+          logBeta = std::log(k * s.across);
+        }
+        if (std::isfinite(s.along) && std::isfinite(s.across)) {
+          auto& [sum, w] = ratioAcc[v];
+          sum += s.weight * std::log(s.along / s.across);
+          w += s.weight;
+        }
+        break;
+      case ScaleSample::Kind::LinePitch:
+        logBeta = std::log(s.across);
+        break;
+      case ScaleSample::Kind::Ellipse: {
+        auto& [sum, w] = ratioAcc[v];
+        sum += s.weight * std::log(s.along / s.across);
+        w += s.weight;
+        break;
+      }
+    }
+    if (std::isfinite(logBeta)) {
+      auto& [sum, w] = betaAcc[v];
+      sum += s.weight * logBeta;
+      w += s.weight;
+    }
+  }
+  const Eigen::Index nv = m.V.rows();
+  const auto interpolate = [&](Impl::Harmonic& h, const std::map<int, std::pair<double, double>>& acc,
+                               Eigen::VectorXd& out) -> Status {
+    if (acc.empty()) {
+      out = Eigen::VectorXd::Zero(nv);
+      return {};
+    }
+    std::vector<int> vertices;
+    Eigen::MatrixXd values(Eigen::Index(acc.size()), 1);
+    for (const auto& [v, sw] : acc) {
+      values(Eigen::Index(vertices.size()), 0) = sw.first / sw.second;
+      vertices.push_back(v);
+    }
+    if (!h.ready || vertices != h.vertices) {
+      h.ready = false;
+      if (auto s = h.solver.analyze(int(nv), m.edges, vertices); !s) return s;
+      if (auto s = h.solver.factorize(m.weights); !s) return s;
+      h.vertices = vertices;
+      h.ready = true;
+    }
+    auto r = h.solver.solve(values);
+    if (!r) return r.error();
+    out = r->values.col(0);
+    return {};
+  };
+  Eigen::VectorXd logBeta, logRatio;
+  if (auto s = interpolate(m.betaField, betaAcc, logBeta); !s) return s;
+  if (context.stopRequested()) return Error{ErrorCode::Cancelled, "stopped"};
+  if (auto s = interpolate(m.ratioField, ratioAcc, logRatio); !s) return s;
+  const Eigen::Index nf = m.F.rows();
+  field.alpha.resize(nf);
+  field.beta.resize(nf);
+  for (Eigen::Index t = 0; t < nf; ++t) {
+    double lb = 0, lr = 0;
+    for (int c = 0; c < 3; ++c) {
+      lb += logBeta(m.F(t, c)) / 3.0;
+      lr += logRatio(m.F(t, c)) / 3.0;
+    }
+    field.beta(t) = std::exp(lb);
+    field.alpha(t) = std::exp(lb + lr);
+  }
+  field.referenceXHeightMm = h0;
+  field.betaVertices = int(betaAcc.size());
+  field.ratioVertices = int(ratioAcc.size());
+  return {};
+}
+
+Result<JacobianField> JacobianFieldSolver::solve(const ConstraintSet& set, const JobContext& context) {
+  JacobianField field;
+  auto d = textDirections(set, context);
+  if (!d) return d.error();
+  field.direction = std::move(*d);
+  if (auto s = scales(set, field, context); !s) return s.error();
+  return field;
+}
+
+}  // namespace recto::restore

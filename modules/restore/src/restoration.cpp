@@ -1,0 +1,393 @@
+#include "recto/restore/restoration.h"
+
+
+
+#include <Eigen/Geometry>
+#include <Eigen/LU>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "recto/mesh/topology.h"
+#include "recto/mesh/triangle_mesh.h"
+#include "recto/param/poisson.h"
+#include "recto/param/triangle_frames.h"
+#include "recto/restore/constraint_io.h"
+
+namespace recto::restore {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+/// Ear clipping of a counter-clockwise simple polygon; each step takes the ear whose smallest
+/// angle is largest (better-shaped fill triangles). Returns index triples into `q`.
+bool earClip(const std::vector<Eigen::Vector2d>& q, double minArea, std::vector<std::array<int, 3>>& out) {
+  std::vector<int> ring(q.size());
+  for (std::size_t i = 0; i < q.size(); ++i) ring[i] = int(i);
+  const auto minAngle = [&](int a, int b, int c) {
+    const Eigen::Vector2d p[3] = {q[std::size_t(a)], q[std::size_t(b)], q[std::size_t(c)]};
+    double m = M_PI;
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector2d u = p[(k + 1) % 3] - p[k], w = p[(k + 2) % 3] - p[k];
+      m = std::min(m, std::atan2(std::abs(cross2(u, w)), u.dot(w)));
+    }
+    return m;
+  };
+  while (ring.size() > 3) {
+    const std::size_t n = ring.size();
+    int best = -1;
+    double bestQuality = -1;
+    for (std::size_t i = 0; i < n; ++i) {
+      const int a = ring[(i + n - 1) % n], b = ring[i], c = ring[(i + 1) % n];
+      const Eigen::Vector2d &pa = q[std::size_t(a)], &pb = q[std::size_t(b)], &pc = q[std::size_t(c)];
+      if (0.5 * cross2(pb - pa, pc - pa) <= minArea) continue;
+      bool empty = true;
+      for (std::size_t j = 0; j < n && empty; ++j) {
+        const int v = ring[j];
+        if (v == a || v == b || v == c) continue;
+        const Eigen::Vector2d& p = q[std::size_t(v)];
+        empty = !(cross2(pb - pa, p - pa) >= 0 && cross2(pc - pb, p - pb) >= 0 && cross2(pa - pc, p - pc) >= 0);
+      }
+      if (!empty) continue;
+      const double quality = minAngle(a, b, c);
+      if (quality > bestQuality) {
+        bestQuality = quality;
+        best = int(i);
+      }
+    }
+    if (best < 0) return false;
+    const std::size_t i = std::size_t(best);
+    out.push_back({ring[(i + n - 1) % n], ring[i], ring[(i + 1) % n]});
+    ring.erase(ring.begin() + std::ptrdiff_t(i));
+  }
+  const Eigen::Vector2d &pa = q[std::size_t(ring[0])], &pb = q[std::size_t(ring[1])], &pc = q[std::size_t(ring[2])];
+  if (0.5 * cross2(pb - pa, pc - pa) <= minArea) return false;
+  out.push_back({ring[0], ring[1], ring[2]});
+  return true;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
+  std::sort(v.begin(), v.end());
+  const std::size_t m = v.size() / 2;
+  return v.size() % 2 == 1 ? v[m] : 0.5 * (v[m - 1] + v[m]);
+}
+
+}  // namespace
+
+Result<Eigen::MatrixX3i> fillHoles(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, int* holes) {
+  const auto loops = mesh::boundaryLoops(F, int(V.rows()));
+  if (loops.empty()) return Error{ErrorCode::BadInput, "the mesh has no boundary (a closed surface is not a sheet)"};
+  const Eigen::MatrixX3d faceN = mesh::faceNormals(V, F);
+  const Eigen::VectorXd faceA = mesh::faceAreas(V, F);
+  std::vector<std::vector<int>> facesOf(std::size_t(V.rows()));
+  std::vector<std::array<int, 3>> added;
+  const double diagonal = mesh::boundingBoxDiagonal(V);
+  for (std::size_t h = 1; h < loops.size(); ++h) {
+    const auto& loop = loops[h];
+    if (facesOf[0].empty() && h == 1) {
+      for (Eigen::Index f = 0; f < F.rows(); ++f) {
+        for (int c = 0; c < 3; ++c) facesOf[std::size_t(F(f, c))].push_back(int(f));
+      }
+    }
+    // The loop's plane: centroid and the area-weighted normal of the faces around it.
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero(), normal = Eigen::Vector3d::Zero();
+    for (int v : loop) {
+      centre += V.row(v).transpose();
+      for (int f : facesOf[std::size_t(v)]) normal += faceA(f) * faceN.row(f).transpose();
+    }
+    centre /= double(loop.size());
+    if (normal.norm() == 0) return Error{ErrorCode::BadInput, "hole " + std::to_string(h) + " has no defined plane"};
+    normal.normalize();
+    const Eigen::Vector3d a = normal.unitOrthogonal(), b = normal.cross(a);
+    // Faces' orientation runs a hole clockwise seen from the front: reversed it is
+    // counter-clockwise, the orientation the fill faces need to match their neighbours.
+    std::vector<int> ring(loop.rbegin(), loop.rend());
+    std::vector<Eigen::Vector2d> q;
+    for (int v : ring) {
+      const Eigen::Vector3d d = V.row(v).transpose() - centre;
+      q.emplace_back(d.dot(a), d.dot(b));
+    }
+    std::vector<std::array<int, 3>> tris;
+    if (!earClip(q, 1e-10 * diagonal * diagonal, tris)) {
+      return Error{ErrorCode::BadInput, "hole " + std::to_string(h) + " (" + std::to_string(loop.size()) +
+                                            " boundary vertices) cannot be closed: its outline folds over itself"};
+    }
+    for (const auto& t : tris) added.push_back({ring[std::size_t(t[0])], ring[std::size_t(t[1])], ring[std::size_t(t[2])]});
+  }
+  Eigen::MatrixX3i out(F.rows() + Eigen::Index(added.size()), 3);
+  out.topRows(F.rows()) = F;
+  for (std::size_t i = 0; i < added.size(); ++i) {
+    out.row(F.rows() + Eigen::Index(i)) << added[i][0], added[i][1], added[i][2];
+  }
+  if (holes != nullptr) *holes = int(loops.size()) - 1;
+  return out;
+}
+
+Status RestoreOptions::Check() const {
+  if (auto s = field.Check(); !s) return s;
+  return injective.Check();
+}
+
+struct Restorer::Impl {
+  RestoreOptions options;
+  Eigen::MatrixX3d V;
+  Eigen::MatrixX3i F;       // the input's faces
+  Eigen::MatrixX3i Ffill;   // F followed by the hole-filling faces
+  int holes = 0;
+  param::TriangleFrames frames;  // of Ffill
+  JacobianFieldSolver fieldSolver;
+  param::InjectiveSolver injective;
+  bool injectiveAnalysed = false;
+  ConstraintSet set;
+  JacobianField field;
+  bool directionsDirty = true, scalesDirty = true, hardDirty = true;
+  Eigen::MatrixX2d last;  // last raw (unscaled, untranslated) solution on all vertices
+  bool hasLast = false;
+
+  [[nodiscard]] param::FlatConstraints hardConstraints() const {
+    param::FlatConstraints c;
+    for (const auto& l : set.lines) c.sameV.push_back(l.points);
+    for (const auto& v : set.verticals) c.sameU.push_back(v.points);
+    return c;
+  }
+  Status validated(const ConstraintSet& candidate) const { return validateConstraints(candidate, int(F.rows())); }
+};
+
+Restorer::Restorer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Restorer::~Restorer() = default;
+Restorer::Restorer(Restorer&&) noexcept = default;
+Restorer& Restorer::operator=(Restorer&&) noexcept = default;
+
+Result<Restorer> Restorer::create(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, const RestoreOptions& options) {
+  if (auto s = options.Check(); !s) return s.error();
+  if (V.rows() == 0 || F.rows() == 0) return Error{ErrorCode::BadInput, "the mesh is empty"};
+  if (!V.allFinite()) return Error{ErrorCode::BadInput, "the mesh has non-finite vertex positions"};
+  if (F.minCoeff() < 0 || F.maxCoeff() >= V.rows()) return Error{ErrorCode::BadInput, "face indices out of range"};
+  const auto summary = mesh::describeTopology(F, int(V.rows()));
+  if (auto s = mesh::checkConnectedManifold(summary); !s) return s.error();
+  auto impl = std::make_unique<Impl>();
+  impl->options = options;
+  impl->V = V;
+  impl->F = F;
+  auto filled = fillHoles(V, F, &impl->holes);
+  if (!filled) return filled.error();
+  impl->Ffill = std::move(*filled);
+  if (auto s = mesh::checkDisc(impl->Ffill, int(V.rows())); !s) {
+    return Error{ErrorCode::BadInput, "after closing its holes the mesh is still not a disc: " + s.error().message};
+  }
+  impl->frames = param::triangleFrames(V, impl->Ffill);
+  impl->fieldSolver = JacobianFieldSolver(options.field);
+  if (auto s = impl->fieldSolver.analyze(V, impl->Ffill); !s) return s.error();
+  impl->injective = param::InjectiveSolver(options.injective);
+  return Restorer(std::move(impl));
+}
+
+Status Restorer::setConstraints(const ConstraintSet& set) {
+  if (auto s = impl_->validated(set); !s) return s;
+  impl_->set = set;
+  impl_->directionsDirty = impl_->scalesDirty = impl_->hardDirty = true;
+  return {};
+}
+
+Status Restorer::addLine(const TextLine& line) {
+  ConstraintSet candidate = impl_->set;
+  candidate.lines.push_back(line);
+  if (auto s = impl_->validated(candidate); !s) return s;
+  impl_->set = std::move(candidate);
+  impl_->directionsDirty = impl_->hardDirty = true;
+  return {};
+}
+
+Status Restorer::moveLine(const std::string& id, const std::vector<SurfacePoint>& points) {
+  ConstraintSet candidate = impl_->set;
+  auto it = std::find_if(candidate.lines.begin(), candidate.lines.end(), [&](const TextLine& l) { return l.id == id; });
+  if (it == candidate.lines.end()) return Error{ErrorCode::NotFound, "no text line with id " + id};
+  it->points = points;
+  if (auto s = impl_->validated(candidate); !s) return s;
+  impl_->set = std::move(candidate);
+  impl_->directionsDirty = impl_->hardDirty = true;
+  return {};
+}
+
+Status Restorer::removeLine(const std::string& id) {
+  auto& lines = impl_->set.lines;
+  auto it = std::find_if(lines.begin(), lines.end(), [&](const TextLine& l) { return l.id == id; });
+  if (it == lines.end()) return Error{ErrorCode::NotFound, "no text line with id " + id};
+  lines.erase(it);
+  impl_->directionsDirty = impl_->hardDirty = true;
+  return {};
+}
+
+Status Restorer::addVertical(const Vertical& vertical) {
+  ConstraintSet candidate = impl_->set;
+  candidate.verticals.push_back(vertical);
+  if (auto s = impl_->validated(candidate); !s) return s;
+  impl_->set = std::move(candidate);
+  impl_->directionsDirty = impl_->hardDirty = true;
+  return {};
+}
+
+Status Restorer::removeVertical(const std::string& id) {
+  auto& list = impl_->set.verticals;
+  auto it = std::find_if(list.begin(), list.end(), [&](const Vertical& l) { return l.id == id; });
+  if (it == list.end()) return Error{ErrorCode::NotFound, "no vertical with id " + id};
+  list.erase(it);
+  impl_->directionsDirty = impl_->hardDirty = true;
+  return {};
+}
+
+Status Restorer::addScale(const ScaleSample& sample) {
+  ConstraintSet candidate = impl_->set;
+  candidate.scales.push_back(sample);
+  if (auto s = impl_->validated(candidate); !s) return s;
+  impl_->set = std::move(candidate);
+  impl_->scalesDirty = true;
+  return {};
+}
+
+Status Restorer::removeScale(const std::string& id) {
+  auto& list = impl_->set.scales;
+  auto it = std::find_if(list.begin(), list.end(), [&](const ScaleSample& s) { return s.id == id; });
+  if (it == list.end()) return Error{ErrorCode::NotFound, "no scale sample with id " + id};
+  list.erase(it);
+  impl_->scalesDirty = true;
+  return {};
+}
+
+Status Restorer::setNominalXHeight(double mm) {
+  if (!(std::isnan(mm) || (std::isfinite(mm) && mm > 0))) {
+    return Error{ErrorCode::BadInput, "the nominal x-height must be a positive number of mm"};
+  }
+  impl_->set.nominalXHeightMm = mm;
+  impl_->scalesDirty = true;  // h0 fixes the absolute β of letters
+  return {};
+}
+
+const ConstraintSet& Restorer::constraints() const { return impl_->set; }
+const JacobianField& Restorer::field() const { return impl_->field; }
+void Restorer::forgetSolution() { impl_->hasLast = false; }
+
+Result<Restoration> Restorer::solve(const JobContext& context) {
+  Impl& m = *impl_;
+  const auto t0 = Clock::now();
+  if (m.set.useBorder) {
+    return Error{ErrorCode::BadInput, "use_border (the sheet outline as a weak constraint) is not supported by this solver"};
+  }
+  RestoreReport report;
+  report.lines = int(m.set.lines.size());
+  report.verticals = int(m.set.verticals.size());
+  for (const auto& s : m.set.scales) {
+    (s.kind == ScaleSample::Kind::Letter ? report.letterSamples
+     : s.kind == ScaleSample::Kind::LinePitch ? report.linePitchSamples
+                                              : report.ellipseSamples)++;
+  }
+  report.filledHoles = m.holes;
+  report.fillFaces = int(m.Ffill.rows() - m.F.rows());
+  context.progress(0.0, "text direction and scale fields");
+  if (m.directionsDirty) {
+    auto d = m.fieldSolver.textDirections(m.set, context);
+    if (!d) return d.error();
+    m.field.direction = std::move(*d);
+    m.directionsDirty = false;
+  }
+  if (m.scalesDirty) {
+    if (auto s = m.fieldSolver.scales(m.set, m.field, context); !s) return s.error();
+    m.scalesDirty = false;
+  }
+  report.fieldSeconds = secondsSince(t0);
+  if (context.stopRequested()) return Error{ErrorCode::Cancelled, "stopped"};
+
+  context.progress(0.3, "locally injective inversion");
+  const auto t1 = Clock::now();
+  const auto targets = m.field.targets();
+  if (!m.injectiveAnalysed) {
+    if (auto s = m.injective.analyze(m.V, m.Ffill, m.hardConstraints()); !s) return s.error();
+    m.injectiveAnalysed = true;
+  } else if (m.hardDirty) {
+    if (auto s = m.injective.setConstraints(m.hardConstraints()); !s) return s.error();
+  }
+  m.hardDirty = false;
+  Result<param::InjectiveResult> solved = Error{ErrorCode::Internal, "not solved"};
+  if (m.hasLast) {
+    // Warm start from the last map (or the new linear solution when that is flip-free).
+    solved = m.injective.solveFrom(m.last, targets, context);
+    report.warmStart = solved && solved->start == param::InjectiveStart::Given;
+  }
+  // The barrier energy is not convex: a warm start can settle in a worse local minimum than a
+  // cold start (restoration_test's edit case differs by ~30 mm). Until the warm path is proven
+  // to reach the cold optimum, solve cold too and keep the lower energy — correct, at the price
+  // of edit speed.
+  if (solved && report.warmStart) {
+    auto cold = m.injective.solve(targets, context);
+    if (cold && cold->energy < solved->energy) {
+      solved = std::move(cold);
+      report.warmStart = false;
+    }
+  }
+  if (!solved) {
+    if (solved.error().code == ErrorCode::Cancelled) return solved.error();
+    solved = m.injective.solve(targets, context);
+  }
+  if (!solved) {
+    return Error{solved.error().code, "the constraints cannot be met without folding the sheet: " + solved.error().message};
+  }
+  report.inversionSeconds = secondsSince(t1);
+  const Eigen::MatrixX2d& raw = solved->uv;
+  if (const int folded = param::countFlipped(m.Ffill, raw); folded > 0) {
+    return Error{ErrorCode::Internal, "the injective inversion returned " + std::to_string(folded) + " folded triangles"};
+  }
+  m.last = raw;
+  m.hasLast = true;
+
+  // Scale to the reference x-height, measured in the solved map: a letter's restored height is
+  // its surface x-height times the map's stretch across the text at that face.
+  std::vector<double> restored;
+  for (const auto& s : m.set.scales) {
+    if (s.kind != ScaleSample::Kind::Letter || !std::isfinite(s.xHeightMm)) continue;
+    const int t = s.at.face;
+    Eigen::Vector2d grad[2];
+    for (int a = 0; a < 2; ++a) {
+      grad[a].setZero();
+      for (int c = 0; c < 3; ++c) {
+        grad[a].x() += m.frames.gradient(t, c) * raw(m.Ffill(t, c), a);
+        grad[a].y() += m.frames.gradient(t, 3 + c) * raw(m.Ffill(t, c), a);
+      }
+    }
+    const Eigen::Vector2d across(-m.field.direction(t, 1), m.field.direction(t, 0));
+    const Eigen::Vector2d image(grad[0].dot(across), grad[1].dot(across));
+    restored.push_back(s.xHeightMm * image.norm());
+  }
+  const double h0 = m.field.referenceXHeightMm;
+  const double measured = median(restored);
+  report.scale = std::isfinite(h0) && std::isfinite(measured) && measured > 0 ? h0 / measured : 1.0;
+  report.referenceXHeightMm = h0;
+  report.restoredXHeightMm = measured * report.scale;
+
+  Restoration out;
+  out.uv = raw * report.scale;
+  const Eigen::RowVector2d lo = out.uv.colwise().minCoeff();
+  out.uv.rowwise() -= lo;
+  report.energy = solved->energy;
+  report.linearEnergy = solved->linearEnergy;
+  report.linearFlipped = solved->linearFlipped;
+  report.constraintResidual = solved->constraintResidual * report.scale;
+  report.iterations = solved->report.iterations;
+  report.substeps = solved->substeps;
+  report.flipped = param::countFlipped(m.F, out.uv);
+  double minDet = std::numeric_limits<double>::infinity();
+  const auto J = param::mapJacobians(m.frames, m.Ffill, out.uv);
+  for (Eigen::Index t = 0; t < m.F.rows(); ++t) minDet = std::min(minDet, J[std::size_t(t)].determinant());
+  report.minDeterminant = minDet;
+  report.totalSeconds = secondsSince(t0);
+  out.report = report;
+  context.progress(1.0, "restored");
+  return out;
+}
+
+}  // namespace recto::restore

@@ -1,0 +1,131 @@
+// Screened Poisson meshing through COLMAP and trimming to the points, on an analytic wavy sheet
+// whose true surface z = f(x, y) is known everywhere.
+#include "recto/reconstruct/surface_mesher.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+#include <random>
+
+#include "recto/core/child_process.h"
+#include "recto/mesh/topology.h"
+#include "test_support.h"
+
+namespace recto::reconstruct {
+namespace {
+
+double height(double x, double y) { return 4.0 * std::sin(x / 15.0) * std::cos(y / 20.0); }
+
+// Oriented samples of z = height(x, y) over [−r, r]² with Gaussian noise (mm) and a few outliers.
+mesh::TriangleMesh wavySheet(double r, int n, double noise, std::uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-r, r);
+  std::normal_distribution<double> g(0.0, noise);
+  mesh::TriangleMesh cloud;
+  cloud.V.resize(n, 3);
+  cloud.N.resize(n, 3);
+  cloud.C.resize(n, 3);
+  for (int i = 0; i < n; ++i) {
+    const double x = u(rng), y = u(rng);
+    const double zx = 4.0 / 15.0 * std::cos(x / 15.0) * std::cos(y / 20.0);
+    const double zy = -4.0 / 20.0 * std::sin(x / 15.0) * std::sin(y / 20.0);
+    const Eigen::Vector3d nrm = Eigen::Vector3d(-zx, -zy, 1).normalized();
+    cloud.V.row(i) << x + g(rng), y + g(rng), height(x, y) + g(rng);
+    cloud.N.row(i) = nrm.transpose();
+    cloud.C.row(i) << 200, 180, 150;
+  }
+  return cloud;
+}
+
+TEST(SurfaceMesher, MedianSpacingOfAGrid) {
+  Eigen::MatrixX3d V(400, 3);
+  for (int i = 0; i < 20; ++i) {
+    for (int j = 0; j < 20; ++j) V.row(i * 20 + j) << 0.5 * i, 0.5 * j, 0.0;
+  }
+  EXPECT_NEAR(medianPointSpacing(V), 0.5, 1e-9);
+  EXPECT_EQ(medianPointSpacing(Eigen::MatrixX3d(1, 3)), 0.0);
+}
+
+TEST(SurfaceMesher, PoissonSurfaceFollowsTheSheetAndEndsAtItsEdge) {
+  if (!programAvailable("colmap")) GTEST_SKIP() << "colmap is not installed";
+  recto::test::TempDir dir;
+  const double r = 30;
+  const mesh::TriangleMesh cloud = wavySheet(r, 20000, 0.05, 7);
+  SurfaceMeshOptions options;
+  options.threads = 2;
+  auto result = meshPointCloud(cloud, dir.path(), options);
+  ASSERT_TRUE(result.isOk()) << result.error().message;
+  const auto& m = result->mesh;
+  std::cout << "Poisson depth " << result->depth << ", " << result->poissonFaces << " faces, " << m.F.rows()
+            << " after trimming, spacing " << result->pointSpacing << ", " << result->seconds << " s\n";
+  EXPECT_NEAR(result->pointSpacing, 2 * r / std::sqrt(20000.0) * 0.5, 0.05);
+  ASSERT_GT(m.F.rows(), 1000);
+  EXPECT_LT(m.F.rows(), result->poissonFaces);  // Poisson's closed surface was trimmed
+  double sq = 0, worstOut = 0;
+  for (Eigen::Index v = 0; v < m.V.rows(); ++v) {
+    const double dz = m.V(v, 2) - height(m.V(v, 0), m.V(v, 1));
+    sq += dz * dz;
+    worstOut = std::max(worstOut, std::max(std::abs(m.V(v, 0)), std::abs(m.V(v, 1))) - r);
+  }
+  EXPECT_LT(std::sqrt(sq / double(m.V.rows())), 0.1);
+  EXPECT_LT(worstOut, 4 * result->pointSpacing);  // no skirt beyond the data
+  // Covers the sheet: the area is close to that of the true surface over the square.
+  const double area = mesh::faceAreas(m.V, m.F).sum();
+  EXPECT_GT(area, 0.95 * 4 * r * r);
+  EXPECT_LT(area, 1.10 * 4 * r * r);
+  int components = 0;
+  mesh::faceComponents(m.F, int(m.V.rows()), &components);
+  EXPECT_EQ(components, 1);
+  EXPECT_EQ(m.C.rows(), m.V.rows());
+  EXPECT_TRUE(std::filesystem::exists(result->logFile));
+}
+
+TEST(SurfaceMesher, TrimRemovesFacesFarFromThePoints) {
+  // A 2 × 1 strip of two squares, points over the left square only.
+  mesh::TriangleMesh surface;
+  surface.V.resize(6, 3);
+  surface.V << 0, 0, 0, 1, 0, 0, 2, 0, 0, 0, 1, 0, 1, 1, 0, 2, 1, 0;
+  surface.F.resize(4, 3);
+  surface.F << 0, 1, 4, 0, 4, 3, 1, 2, 5, 1, 5, 4;
+  mesh::TriangleMesh cloud;
+  cloud.V.resize(121, 3);
+  for (int i = 0; i <= 10; ++i) {
+    for (int j = 0; j <= 10; ++j) cloud.V.row(i * 11 + j) << 0.1 * i, 0.1 * j, 0.0;
+  }
+  PointTrimOptions trim;
+  const auto out = trimToPoints(surface, cloud, 0.1, trim);
+  EXPECT_EQ(out.F.rows(), 2);
+  EXPECT_EQ(out.V.rows(), 4);
+  EXPECT_LE(out.V.col(0).maxCoeff(), 1.0);
+}
+
+TEST(SurfaceMesher, BadInputIsAClearError) {
+  recto::test::TempDir dir;
+  SurfaceMeshOptions options;
+  mesh::TriangleMesh empty;
+  auto r1 = meshPointCloud(empty, dir.path(), options);
+  ASSERT_FALSE(r1.isOk());
+  EXPECT_EQ(r1.error().code, ErrorCode::BadInput);
+  mesh::TriangleMesh noNormals = wavySheet(10, 1000, 0.0, 1);
+  noNormals.N.resize(0, 3);
+  auto r2 = meshPointCloud(noNormals, dir.path(), options);
+  ASSERT_FALSE(r2.isOk());
+  EXPECT_NE(r2.error().message.find("normals"), std::string::npos);
+  mesh::TriangleMesh same = wavySheet(10, 1000, 0.0, 1);
+  same.V.rowwise() = same.V.row(0);
+  auto r3 = meshPointCloud(same, dir.path(), options);
+  ASSERT_FALSE(r3.isOk());
+  EXPECT_EQ(r3.error().code, ErrorCode::BadInput);
+  options.colmapExecutable = "/nonexistent/colmap";
+  auto r4 = meshPointCloud(wavySheet(10, 1000, 0.0, 1), dir.path(), options);
+  ASSERT_FALSE(r4.isOk());
+  EXPECT_EQ(r4.error().code, ErrorCode::NotFound);
+  EXPECT_NE(r4.error().message.find("COLMAP"), std::string::npos);
+  options = {};
+  options.depth = 20;
+  EXPECT_FALSE(options.Check().isOk());
+}
+
+}  // namespace
+}  // namespace recto::reconstruct

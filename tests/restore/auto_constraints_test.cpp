@@ -1,0 +1,333 @@
+// The automatic restoration constraints against the truth of synthetic folios: traced
+// baselines lie on true baselines, the semi-automatic trace follows the line it starts on,
+// letter detections give the true x-height on the page and follow the true stretch of the
+// damage, templates survive a save/load round trip; and the tracer runs on a real photo.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <memory>
+
+#include "recto/restore/auto_constraints.h"
+#include "recto/synth/damage.h"
+#include "recto/synth/page.h"
+#include "recto/synth/sheet_mesh.h"
+#include "test_support.h"
+
+namespace recto::restore {
+namespace {
+
+// A damaged sheet textured with its own page image (texture coordinates = true page
+// position), i.e. the textured mesh a perfect reconstruction would give.
+struct Folio {
+  mesh::TriangleMesh sheet;
+  TextureImage texture;
+  Eigen::MatrixX2d flat;  // true page position per vertex, mm
+  std::vector<std::vector<Eigen::Vector2d>> baselines;
+  double xHeightMm = 0;
+  double pageWidthMm = 0, pageHeightMm = 0;
+};
+
+std::unique_ptr<Folio> makeFolio(synth::Preset preset, std::uint64_t seed) {
+  synth::DamageOptions damageOptions;
+  damageOptions.preset = preset;
+  const synth::DamageModel damage(damageOptions, seed);
+  synth::PageOptions pageOptions;
+  pageOptions.dpi = 254;  // 10 px/mm, the detectors' working resolution
+  auto page = synth::makePage(damage, pageOptions, seed);
+  RECTO_CHECK(page.isOk(), page.isOk() ? "" : page.error().message);
+  synth::SheetMeshOptions meshOptions;
+  meshOptions.targetTriangles = 20000;
+  auto sheet = synth::makeSheetMesh(damage, meshOptions, seed);
+  RECTO_CHECK(sheet.isOk(), sheet.isOk() ? "" : sheet.error().message);
+  auto folio = std::make_unique<Folio>();
+  folio->sheet = std::move(*sheet);
+  folio->flat.resize(folio->sheet.V.rows(), 2);
+  folio->flat.col(0) = folio->sheet.vertexScalars.at(synth::kFlatX);
+  folio->flat.col(1) = folio->sheet.vertexScalars.at(synth::kFlatY);
+  folio->pageWidthMm = page->widthMm;
+  folio->pageHeightMm = page->heightMm;
+  folio->texture.width = page->width;
+  folio->texture.height = page->height;
+  folio->texture.rgb.resize(std::size_t(page->width) * page->height * 3);
+  for (std::size_t p = 0; p < std::size_t(page->width) * page->height; ++p) {
+    for (int c = 0; c < 3; ++c) folio->texture.rgb[p * 3 + c] = page->rgba[p * 4 + c];
+  }
+  auto& m = folio->sheet;
+  m.TC.resize(m.V.rows(), 2);
+  m.TC.col(0) = folio->flat.col(0) / page->widthMm;
+  m.TC.col(1) = (1.0 - folio->flat.col(1).array() / page->heightMm).matrix();
+  m.FTC = m.F;
+  m.texture = "page.png";
+  for (const auto& l : page->lines) {
+    folio->baselines.push_back(l.baselineMm);
+    if (l.kind == synth::LineKind::Text) folio->xHeightMm = l.xHeightMm;
+  }
+  return folio;
+}
+
+Eigen::Vector2d truePage(const Folio& folio, const SurfacePoint& p) { return flatPosition(p, folio.sheet.F, folio.flat); }
+
+// y of a true baseline at x (NaN outside it).
+double baselineY(const std::vector<Eigen::Vector2d>& line, double x) {
+  if (x < line.front().x() || x > line.back().x()) return std::nan("");
+  for (std::size_t i = 0; i + 1 < line.size(); ++i) {
+    if (x <= line[i + 1].x()) {
+      const double t = (x - line[i].x()) / std::max(1e-12, line[i + 1].x() - line[i].x());
+      return line[i].y() + t * (line[i + 1].y() - line[i].y());
+    }
+  }
+  return line.back().y();
+}
+
+// Nearest true baseline (index, |Δy|) of a page point.
+std::pair<int, double> nearestBaseline(const Folio& folio, const Eigen::Vector2d& q) {
+  int best = -1;
+  double d = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < folio.baselines.size(); ++i) {
+    const double y = baselineY(folio.baselines[i], q.x());
+    if (std::isfinite(y) && std::abs(y - q.y()) < d) d = std::abs(y - q.y()), best = int(i);
+  }
+  return {best, d};
+}
+
+// Page → surface Jacobian of a face (3×2): its columns' lengths are the true α, β.
+Eigen::Matrix<double, 3, 2> trueJacobian(const Folio& folio, int f) {
+  const auto& V = folio.sheet.V;
+  const auto& F = folio.sheet.F;
+  Eigen::Matrix<double, 3, 2> E;
+  E.col(0) = (V.row(F(f, 1)) - V.row(F(f, 0))).transpose();
+  E.col(1) = (V.row(F(f, 2)) - V.row(F(f, 0))).transpose();
+  Eigen::Matrix2d D;
+  D.col(0) = (folio.flat.row(F(f, 1)) - folio.flat.row(F(f, 0))).transpose();
+  D.col(1) = (folio.flat.row(F(f, 2)) - folio.flat.row(F(f, 0))).transpose();
+  return E * D.inverse();
+}
+
+double pearson(const std::vector<double>& a, const std::vector<double>& b) {
+  const Eigen::Map<const Eigen::VectorXd> x(a.data(), Eigen::Index(a.size())), y(b.data(), Eigen::Index(b.size()));
+  const Eigen::VectorXd dx = x.array() - x.mean(), dy = y.array() - y.mean();
+  return dx.dot(dy) / std::sqrt(dx.squaredNorm() * dy.squaredNorm());
+}
+
+struct Detected {
+  std::unique_ptr<Folio> folio;
+  AutoConstraintDetails details;
+};
+
+// Each preset's folio and its detections are made once for all tests.
+Detected& detected(synth::Preset preset) {
+  static std::map<synth::Preset, Detected> cache;
+  auto it = cache.find(preset);
+  if (it == cache.end()) {
+    Detected d;
+    d.folio = makeFolio(preset, preset == synth::Preset::Shrunk ? 3 : 4);
+    auto details = detectConstraintsDetailed(d.folio->sheet, d.folio->texture);
+    RECTO_CHECK(details.isOk(), details.isOk() ? "" : details.error().message);
+    d.details = std::move(*details);
+    it = cache.emplace(preset, std::move(d)).first;
+  }
+  return it->second;
+}
+
+void checkLines(synth::Preset preset) {
+  const Detected& d = detected(preset);
+  const Folio& folio = *d.folio;
+  const double xh = folio.xHeightMm;
+  const auto& lines = d.details.constraints.lines;
+  ASSERT_GE(lines.size(), 10u);
+  // Page-x extent of each true line covered by traced points assigned to it.
+  std::vector<std::vector<double>> covered(folio.baselines.size());
+  int jumping = 0;
+  for (const TextLine& line : lines) {
+    std::map<int, int> votes;
+    std::vector<std::pair<int, double>> near;
+    for (const auto& p : line.points) {
+      near.push_back(nearestBaseline(folio, truePage(folio, p)));
+      ++votes[near.back().first];
+    }
+    const int owner = std::max_element(votes.begin(), votes.end(), [](auto& a, auto& b) { return a.second < b.second; })->first;
+    int off = 0;
+    double signedSum = 0;
+    for (std::size_t i = 0; i < line.points.size(); ++i) {
+      const Eigen::Vector2d q = truePage(folio, line.points[i]);
+      const double y = owner >= 0 ? baselineY(folio.baselines[std::size_t(owner)], q.x()) : std::nan("");
+      if (std::isfinite(y)) signedSum += q.y() - y;
+      if (!std::isfinite(y) || std::abs(y - q.y()) > 0.3 * xh) {
+        ++off;
+        continue;
+      }
+      covered[std::size_t(owner)].push_back(q.x());
+    }
+    // A point or two at a line's ragged end may sit past the true line's end.
+    if (off > std::max(2, int(line.points.size() / 20))) {
+      ++jumping;
+      ADD_FAILURE() << line.id << ": " << off << " of " << line.points.size() << " points off true baseline " << owner
+                    << " (mean page y − true y " << signedSum / double(line.points.size()) << " mm)";
+    }
+  }
+  EXPECT_EQ(jumping, 0);
+  int found = 0, text = 0;
+  for (std::size_t i = 0; i < folio.baselines.size(); ++i) {
+    const auto& b = folio.baselines[i];
+    const double length = b.back().x() - b.front().x();
+    if (length < 30) continue;  // short marginal notes
+    ++text;
+    auto xs = covered[i];
+    std::sort(xs.begin(), xs.end());
+    double cover = 0;
+    const double spacing = 2.0 * 1.5;  // a gap wider than this between points is not covered
+    for (std::size_t k = 0; k + 1 < xs.size(); ++k) cover += std::min(xs[k + 1] - xs[k], spacing);
+    if (cover >= 0.7 * length) ++found;
+  }
+  ::testing::Test::RecordProperty("lines_found", found);
+  EXPECT_GE(found, int(std::ceil(0.8 * text))) << found << " of " << text << " true lines found over 70 % of their length";
+}
+
+void checkLetters(synth::Preset preset) {
+  const Detected& d = detected(preset);
+  const Folio& folio = *d.folio;
+  std::vector<double> along, across, trueAlong, trueAcross, pageXh;
+  for (const ScaleSample& s : d.details.constraints.scales) {
+    if (s.kind != ScaleSample::Kind::Letter) continue;
+    const auto J = trueJacobian(folio, s.at.face);
+    along.push_back(s.along);
+    across.push_back(s.across);
+    trueAlong.push_back(J.col(0).norm());
+    trueAcross.push_back(J.col(1).norm());
+    pageXh.push_back(s.xHeightMm / J.col(1).norm());
+  }
+  ASSERT_GE(along.size(), 50u);
+  std::vector<double> sorted = pageXh;
+  std::nth_element(sorted.begin(), sorted.begin() + std::ptrdiff_t(sorted.size() / 2), sorted.end());
+  const double medianXh = sorted[sorted.size() / 2];
+  // The template's box is the ink box of its letter, a little taller than the typographic
+  // x-height; 10 % holds both.
+  EXPECT_NEAR(medianXh, folio.xHeightMm, 0.1 * folio.xHeightMm);
+  const double rAlong = pearson(along, trueAlong), rAcross = pearson(across, trueAcross);
+  ::testing::Test::RecordProperty("r_along", std::to_string(rAlong));
+  ::testing::Test::RecordProperty("r_across", std::to_string(rAcross));
+  EXPECT_GT(rAlong, 0.5);
+  EXPECT_GT(rAcross, 0.5);
+  // Line pitch samples exist and also follow the true across stretch.
+  std::vector<double> pitch, truePitch;
+  for (const ScaleSample& s : d.details.constraints.scales) {
+    if (s.kind != ScaleSample::Kind::LinePitch) continue;
+    EXPECT_TRUE(std::isnan(s.along));
+    pitch.push_back(s.across);
+    truePitch.push_back(trueJacobian(folio, s.at.face).col(1).norm());
+  }
+  ASSERT_GE(pitch.size(), 50u);
+  EXPECT_GT(pearson(pitch, truePitch), 0.5);
+}
+
+TEST(AutoConstraints, ShrunkLinesLieOnTrueBaselines) { checkLines(synth::Preset::Shrunk); }
+TEST(AutoConstraints, CrumpledLinesLieOnTrueBaselines) { checkLines(synth::Preset::Crumpled); }
+TEST(AutoConstraints, ShrunkLettersGiveTrueXHeightAndStretch) { checkLetters(synth::Preset::Shrunk); }
+TEST(AutoConstraints, CrumpledLettersGiveTrueXHeightAndStretch) { checkLetters(synth::Preset::Crumpled); }
+
+TEST(AutoConstraints, SemiAutomaticTraceFollowsItsLine) {
+  const Detected& d = detected(synth::Preset::Crumpled);
+  const Folio& folio = *d.folio;
+  const auto& img = d.details.image;
+  BaselineTracer tracer(img.grey, d.details.scale);
+  int tried = 0;
+  for (std::size_t li = 2; li < folio.baselines.size() && tried < 3; li += 7) {
+    const auto& b = folio.baselines[li];
+    if (b.back().x() - b.front().x() < 100) continue;
+    // The pixel of the true baseline's middle: find the face holding that page point.
+    const Eigen::Vector2d q(0.5 * (b.front().x() + b.back().x()), baselineY(b, 0.5 * (b.front().x() + b.back().x())));
+    std::optional<SurfacePoint> start;
+    for (Eigen::Index f = 0; f < folio.sheet.F.rows() && !start; ++f) {
+      Eigen::Matrix2d D;
+      const Eigen::Vector2d a = folio.flat.row(folio.sheet.F(f, 0)).transpose();
+      D.col(0) = folio.flat.row(folio.sheet.F(f, 1)).transpose() - a;
+      D.col(1) = folio.flat.row(folio.sheet.F(f, 2)).transpose() - a;
+      const Eigen::Vector2d w = D.inverse() * (q - a);
+      if (w.minCoeff() >= 0 && w.sum() <= 1) start = SurfacePoint{int(f), Eigen::Vector3d(1 - w.sum(), w.x(), w.y())};
+    }
+    if (!start) continue;
+    ++tried;
+    const Eigen::Vector2d pixel = img.raster.toPixel(flatPosition(*start, folio.sheet.F, img.uv));
+    const TracedBaseline traced = tracer.traceFrom(pixel, {}, /*toEnd=*/true);
+    ASSERT_GE(traced.points.size(), 10u);
+    double minX = 1e9, maxX = -1e9;
+    int off = 0;
+    for (const auto& p : traced.points) {
+      const auto sp = img.surfacePoint(folio.sheet.F, p);
+      if (!sp) continue;
+      const Eigen::Vector2d t = truePage(folio, *sp);
+      const double y = baselineY(b, t.x());
+      if (!std::isfinite(y) || std::abs(y - t.y()) > 0.3 * folio.xHeightMm) ++off;
+      else minX = std::min(minX, t.x()), maxX = std::max(maxX, t.x());
+    }
+    EXPECT_LE(off, 3) << "line " << li;
+    EXPECT_GE(maxX - minX, 0.6 * (b.back().x() - b.front().x())) << "line " << li;
+
+    // A user point on the line, past where a one-stretch proposal ends, is passed through.
+    const TracedBaseline stretch = tracer.traceFrom(pixel, {}, /*toEnd=*/false);
+    EXPECT_LT(stretch.points.back().x() - stretch.points.front().x(), traced.points.back().x() - traced.points.front().x() + 1);
+    const Eigen::Vector2d user = traced.points[traced.points.size() * 9 / 10];
+    const TracedBaseline forced = tracer.traceFrom(pixel, {user});
+    const bool passes = std::any_of(forced.points.begin(), forced.points.end(), [&](const Eigen::Vector2d& p) { return (p - user).norm() < 1e-9; });
+    EXPECT_TRUE(passes);
+  }
+  EXPECT_GE(tried, 2);
+}
+
+TEST(AutoConstraints, TemplateRoundTrip) {
+  const Detected& d = detected(synth::Preset::Shrunk);
+  const LetterTemplate& letter = d.details.letter;
+  EXPECT_GE(letter.members, 10);
+  test::TempDir dir;
+  ASSERT_TRUE(saveLetterTemplate(dir / "letter.png", letter).isOk());
+  auto back = loadLetterTemplate(dir / "letter.png");
+  ASSERT_TRUE(back.isOk()) << back.error().message;
+  EXPECT_EQ(back->width, letter.width);
+  EXPECT_EQ(back->height, letter.height);
+  EXPECT_DOUBLE_EQ(back->xHeightMm, letter.xHeightMm);
+  EXPECT_DOUBLE_EQ(back->widthMm, letter.widthMm);
+  EXPECT_EQ(back->members, letter.members);
+  double maxDiff = 0;
+  for (std::size_t i = 0; i < letter.ink.size(); ++i) maxDiff = std::max(maxDiff, double(std::abs(back->ink[i] - letter.ink[i])));
+  EXPECT_LE(maxDiff, 0.5 / 255.0 + 1e-6);
+  // The reloaded template finds the same letters on the folio.
+  const auto again = detectLetters(d.details.image, d.details.scale, *back);
+  EXPECT_NEAR(double(again.size()), double(d.details.letters.size()), 0.05 * double(d.details.letters.size()) + 2);
+  EXPECT_FALSE(loadLetterTemplate(dir / "missing.png").isOk());
+}
+
+// A real photograph of a curled book page: the tracer runs on a plain image and finds lines.
+TEST(AutoConstraints, TracerRunsOnARealCurledPage) {
+  const char* shared = std::getenv("RECTO_SHARED_DATA");
+  std::filesystem::path path = std::filesystem::path(shared ? shared : "../shared/data") / "pages/curled-pages/boston_cooking_a.jpg";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " not available";
+  auto image = loadGreyImage(path);
+  ASSERT_TRUE(image.isOk()) << image.error().message;
+  const GreyImage grey = flattenBackground(*image, 40.0);
+  auto scale = estimateWritingScale(grey);
+  ASSERT_TRUE(scale.isOk()) << scale.error().message;
+  BaselineTracer tracer(grey, *scale);
+  auto lines = tracer.traceAll();
+  ASSERT_TRUE(lines.isOk());
+  ::testing::Test::RecordProperty("real_lines", int(lines->size()));
+  EXPECT_GE(lines->size(), 15u);
+  // Neighbouring lines do not cross and keep about one pitch apart in their overlap.
+  for (std::size_t i = 0; i + 1 < lines->size(); ++i) {
+    const auto& a = (*lines)[i].points;
+    const auto& b = (*lines)[i + 1].points;
+    const double x = 0.5 * (std::max(a.front().x(), b.front().x()) + std::min(a.back().x(), b.back().x()));
+    if (x < std::max(a.front().x(), b.front().x()) || x > std::min(a.back().x(), b.back().x())) continue;
+    const auto ya = std::lower_bound(a.begin(), a.end(), x, [](const Eigen::Vector2d& p, double v) { return p.x() < v; })->y();
+    const auto yb = std::lower_bound(b.begin(), b.end(), x, [](const Eigen::Vector2d& p, double v) { return p.x() < v; })->y();
+    EXPECT_GT(yb - ya, 0.4 * scale->linePitchPx);
+  }
+}
+
+}  // namespace
+}  // namespace recto::restore

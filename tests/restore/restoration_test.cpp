@@ -1,0 +1,170 @@
+// The restoration solve against synthetic truth with truth-derived constraints: the issue's
+// numbers, the comparison with LSCM, adversarial constraints and incremental edits.
+#include "recto/restore/restoration.h"
+
+#include <gtest/gtest.h>
+
+#include <iostream>
+
+#include "recto/mesh/topology.h"
+#include "recto/param/poisson.h"
+#include "restore_truth.h"
+
+namespace recto::restore {
+namespace {
+
+using test::makeTruthFolio;
+
+void expectIssueNumbers(synth::Preset preset, std::uint64_t seed) {
+  const auto folio = makeTruthFolio(preset, seed, 20000);
+  auto constraints = constraintsFromTruth(folio.sheet.V, folio.sheet.F, folio.truth);
+  ASSERT_TRUE(constraints.isOk()) << constraints.error().message;
+  ASSERT_GT(constraints->lines.size(), 20u);
+  ASSERT_GT(constraints->scales.size(), 200u);
+  auto restorer = Restorer::create(folio.sheet.V, folio.sheet.F);
+  ASSERT_TRUE(restorer.isOk()) << restorer.error().message;
+  ASSERT_TRUE(restorer->setConstraints(*constraints).isOk());
+  auto restored = restorer->solve();
+  ASSERT_TRUE(restored.isOk()) << restored.error().message;
+  EXPECT_EQ(restored->report.flipped, 0);
+  EXPECT_GT(restored->report.minDeterminant, 0);
+  EXPECT_GE(restored->report.filledHoles, 1);  // the presets burn holes: they were closed
+  auto recto = measureRestoration(folio.sheet.F, restored->uv, folio.truth);
+  ASSERT_TRUE(recto.isOk()) << recto.error().message;
+  auto lscm = measureLscm(folio.sheet.V, folio.sheet.F, folio.truth);
+  ASSERT_TRUE(lscm.isOk()) << lscm.error().message;
+ std::cout << synth::presetName(preset) << " seed " << seed << ": recto RMS " << recto->rmsErrorPercentWidth
+            << " % (text block " << recto->textBlockRmsErrorPercentWidth << " %, scale " << recto->similarityScale << "), baselines " << recto->baselineRmsXHeight << " xh (worst "
+            << recto->worstBaselineXHeight << "), parallel " << recto->parallelismDeg << " deg, x-height CV "
+            << recto->xHeightCv << "; LSCM RMS " << lscm->rmsErrorPercentWidth << " % (text block "
+            << lscm->textBlockRmsErrorPercentWidth << " %), baselines "
+            << lscm->baselineRmsXHeight << " xh, CV " << lscm->xHeightCv << "; solve " << restored->report.totalSeconds
+            << " s\n";
+  // Inside the text block the writing measures the deformation: the issue's 0.5 %. Over the
+  // whole sheet the burnt margins (no writing, shrink down to 0.45) are extrapolated from the
+  // text, so the whole-sheet error is larger; it is bounded here and reported.
+  EXPECT_LE(recto->textBlockRmsErrorPercentWidth, preset == synth::Preset::Crumpled ? 0.5 : 0.75);
+  EXPECT_LE(recto->rmsErrorPercentWidth, 2.5);
+  EXPECT_LT(recto->rmsErrorPercentWidth, lscm->rmsErrorPercentWidth);
+  EXPECT_LE(recto->baselineRmsXHeight, 0.1);
+  EXPECT_LE(recto->xHeightCv, 0.05);
+  EXPECT_EQ(recto->flipped, 0);
+  // The map comes out in page millimetres: the alignment hardly rescales it.
+  EXPECT_NEAR(recto->similarityScale, 1.0, 0.03);
+  EXPECT_NEAR(restored->report.restoredXHeightMm, folio.truth.xHeightMm, 1e-6 * folio.truth.xHeightMm);
+  // LSCM keeps the shrinkage: its baselines bend and its letters vary in size.
+  EXPECT_GT(lscm->textBlockRmsErrorPercentWidth, recto->textBlockRmsErrorPercentWidth);
+  EXPECT_GT(lscm->baselineRmsXHeight, 20.0 * recto->baselineRmsXHeight);
+  EXPECT_GT(lscm->xHeightCv, 3.0 * recto->xHeightCv);
+}
+
+TEST(Restoration, ShrunkFolioWithTruthConstraintsMeetsTheIssue) { expectIssueNumbers(synth::Preset::Shrunk, 2); }
+
+TEST(Restoration, CrumpledFolioWithTruthConstraintsMeetsTheIssue) { expectIssueNumbers(synth::Preset::Crumpled, 3); }
+
+TEST(Restoration, HolesAreClosedIntoADisc) {
+  const auto folio = makeTruthFolio(synth::Preset::Shrunk, 2, 8000);
+  int holes = 0;
+  auto filled = fillHoles(folio.sheet.V, folio.sheet.F, &holes);
+  ASSERT_TRUE(filled.isOk()) << filled.error().message;
+  EXPECT_EQ(holes, int(mesh::boundaryLoops(folio.sheet.F, int(folio.sheet.V.rows())).size()) - 1);
+  EXPECT_GT(holes, 0);
+  EXPECT_TRUE(mesh::checkDisc(*filled, int(folio.sheet.V.rows())).isOk());
+  EXPECT_TRUE((filled->topRows(folio.sheet.F.rows()).array() == folio.sheet.F.array()).all());
+}
+
+TEST(Restoration, ContradictoryLinesGiveAnErrorOrAFlipFreeMap) {
+  const auto folio = makeTruthFolio(synth::Preset::Shrunk, 4, 8000);
+  auto constraints = constraintsFromTruth(folio.sheet.V, folio.sheet.F, folio.truth);
+  ASSERT_TRUE(constraints.isOk());
+  // Each adversarial line joins the start of one true baseline to the end of one three lines
+  // further down, so "share v" contradicts the true lines crossing it.
+  const auto& lines = constraints->lines;
+  ASSERT_GT(lines.size(), 10u);
+  for (std::size_t i = 0; i + 3 < lines.size(); i += 4) {
+    TextLine bad;
+    bad.id = "contradiction-" + std::to_string(i);
+    bad.origin = Origin::User;
+    bad.points = {lines[i].points.front(), lines[i + 3].points.back()};
+    constraints->lines.push_back(bad);
+  }
+  auto restorer = Restorer::create(folio.sheet.V, folio.sheet.F);
+  ASSERT_TRUE(restorer.isOk());
+  ASSERT_TRUE(restorer->setConstraints(*constraints).isOk());
+  auto restored = restorer->solve();
+  if (restored.isOk()) {
+    EXPECT_EQ(restored->report.flipped, 0);
+    EXPECT_EQ(param::countFlipped(folio.sheet.F, restored->uv), 0);
+    EXPECT_GT(restored->report.minDeterminant, 0);
+  } else {
+    EXPECT_EQ(restored.error().code, ErrorCode::BadInput) << restored.error().message;
+    EXPECT_NE(restored.error().message.find("without folding"), std::string::npos) << restored.error().message;
+  }
+}
+
+TEST(Restoration, AddingALineChangesTheMapAndMatchesASolveFromScratch) {
+  const auto folio = makeTruthFolio(synth::Preset::Crumpled, 5, 8000);
+  auto all = constraintsFromTruth(folio.sheet.V, folio.sheet.F, folio.truth);
+  ASSERT_TRUE(all.isOk());
+  ConstraintSet partial = *all;
+  partial.lines.clear();
+  for (std::size_t i = 0; i < all->lines.size(); i += 4) partial.lines.push_back(all->lines[i]);
+  const TextLine added = all->lines[2];
+  ConstraintSet complete = partial;
+  complete.lines.push_back(added);
+
+  auto editor = Restorer::create(folio.sheet.V, folio.sheet.F);
+  ASSERT_TRUE(editor.isOk());
+  ASSERT_TRUE(editor->setConstraints(partial).isOk());
+  auto before = editor->solve();
+  ASSERT_TRUE(before.isOk()) << before.error().message;
+  ASSERT_TRUE(editor->addLine(added).isOk());
+  EXPECT_FALSE(editor->addLine(added).isOk());  // duplicate id
+  auto after = editor->solve();
+  ASSERT_TRUE(after.isOk()) << after.error().message;
+  EXPECT_EQ(after->report.lines, int(complete.lines.size()));
+
+  auto scratch = Restorer::create(folio.sheet.V, folio.sheet.F);
+  ASSERT_TRUE(scratch.isOk());
+  ASSERT_TRUE(scratch->setConstraints(complete).isOk());
+  auto fresh = scratch->solve();
+  ASSERT_TRUE(fresh.isOk()) << fresh.error().message;
+  EXPECT_FALSE(fresh->report.warmStart);
+
+  const double changed = (after->uv - before->uv).rowwise().norm().maxCoeff();
+  const double mismatch = (after->uv - fresh->uv).rowwise().norm().maxCoeff();
+  std::cout << "energies: before " << before->report.energy << " after " << after->report.energy << " (warm "
+            << after->report.warmStart << ") scratch " << fresh->report.energy << "\n";
+  std::cout << "adding a line moved vertices by up to " << changed << " mm; warm vs scratch " << mismatch << " mm\n";
+  EXPECT_GT(changed, 0.01);
+  EXPECT_LT(mismatch, 0.01);
+  // The added line's points now share v.
+  double vmin = 1e300, vmax = -1e300;
+  for (const auto& p : added.points) {
+    const auto f = folio.sheet.F.row(p.face);
+    double v = 0;
+    for (int c = 0; c < 3; ++c) v += p.barycentric[c] * after->uv(f[c], 1);
+    vmin = std::min(vmin, v);
+    vmax = std::max(vmax, v);
+  }
+  EXPECT_LT(vmax - vmin, 1e-6);
+
+  // Removing it again returns to the first map.
+  ASSERT_TRUE(editor->removeLine(added.id).isOk());
+  auto back = editor->solve();
+  ASSERT_TRUE(back.isOk());
+  EXPECT_LT((back->uv - before->uv).rowwise().norm().maxCoeff(), 0.01);
+}
+
+TEST(Restoration, WithoutLinesOrVerticalsTheTextDirectionIsUndefined) {
+  const auto folio = makeTruthFolio(synth::Preset::Shrunk, 2, 3000);
+  auto restorer = Restorer::create(folio.sheet.V, folio.sheet.F);
+  ASSERT_TRUE(restorer.isOk());
+  auto r = restorer->solve();
+  ASSERT_FALSE(r.isOk());
+  EXPECT_EQ(r.error().code, ErrorCode::BadInput);
+  EXPECT_NE(r.error().message.find("text line or vertical"), std::string::npos) << r.error().message;
+}
+
+}  // namespace
+}  // namespace recto::restore
