@@ -137,6 +137,21 @@ Result<MetricScale> findScale(const SparseModel& model, const fs::path& imageFol
   return none;
 }
 
+// Winds the faces so their normals face the cameras (the photographed side): a flattening keeps
+// the winding, so a sheet wound the other way would be restored mirrored.
+void orientTowardsCameras(mesh::TriangleMesh& sheet, const std::vector<Camera>& cameras) {
+  double facing = 0;
+  for (Eigen::Index f = 0; f < sheet.F.rows(); ++f) {
+    const Eigen::Vector3d a = sheet.V.row(sheet.F(f, 0)), b = sheet.V.row(sheet.F(f, 1)), c = sheet.V.row(sheet.F(f, 2));
+    const Eigen::Vector3d n = (b - a).cross(c - a), centre = (a + b + c) / 3.0;
+    for (const Camera& camera : cameras) facing += n.dot((camera.centre() - centre).normalized());
+  }
+  if (facing < 0) {
+    sheet.F.col(1).swap(sheet.F.col(2));
+    if (sheet.N.rows() == sheet.V.rows()) sheet.N = -sheet.N;
+  }
+}
+
 }  // namespace
 
 Result<ReconstructionReport> reconstructSide(const fs::path& imageFolder, const fs::path& outFolder,
@@ -207,6 +222,7 @@ Result<ReconstructionReport> reconstructSide(const fs::path& imageFolder, const 
     applySimilarity(level, poisson);
     applySimilarity(level, sheet);
   }
+  orientTowardsCameras(sheet, model.cameras);
   report.triangles = sheet.F.rows();
   step("clean", t0);
 
