@@ -43,7 +43,10 @@ $cli quality --book "$book" --side A1r
 
 echo
 echo "== restoration of A1r (automatic constraints from its own reconstruction) =="
-$cli restore --book "$book" --side A1r --auto --normalise-colour
+# The automatic detectors are the weakest part (issue 7): a failure here is reported, and the
+# reconstruction and QA report stand.
+$cli restore --book "$book" --side A1r --auto --normalise-colour ||
+  echo "main-job: the automatic restoration of A1r failed (message above)" >&2
 
 echo
 $cli book info "$book"
