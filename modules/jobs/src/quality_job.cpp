@@ -2,6 +2,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <iomanip>
+#include <sstream>
+
 #include "recto/core/version.h"
 #include "recto/jobs/reconstruct_job.h"
 #include "recto/mesh/mesh_io.h"
@@ -80,8 +83,10 @@ Result<SideQuality> assessSideQuality(db::Book& book, const std::string& sideLab
       if (it.key() == "mesh/sheet.ply" || it.key().rfind("sparse/", 0) == 0) e.inputHashes.push_back(it->get<std::string>());
     }
     e.outcome = db::Outcome::Success;
-    e.message = std::string(record.verdict) + ": " + std::to_string(int(s.fractionAtMinimum * 1000) / 10.0) +
-                " % of the area at ≥ " + std::to_string(int(thresholds.minimumDpi)) + " DPI; report in " + record.folder;
+    std::ostringstream message;
+    message << record.verdict << ": " << std::fixed << std::setprecision(1) << s.fractionAtMinimum * 100.0
+            << " % of the area at ≥ " << int(thresholds.minimumDpi) << " DPI; report in " << record.folder;
+    e.message = message.str();
     e.folioId = side->folioId;
     e.sideId = side->id;
     catalogue.recordEvent(e);
