@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
+#include <exception>
 
 namespace recto::cli {
 
@@ -63,6 +65,18 @@ Result<std::string> Args::required(const std::string& name) const {
   auto v = value(name);
   if (!v || v->empty()) return Error{ErrorCode::BadInput, "missing --" + name};
   return *v;
+}
+
+Result<double> Args::positive(const std::string& name, double fallback) const {
+  auto v = value(name);
+  if (!v) return fallback;
+  try {
+    std::size_t used = 0;
+    const double x = std::stod(*v, &used);
+    if (used == v->size() && x > 0 && std::isfinite(x)) return x;
+  } catch (const std::exception&) {
+  }
+  return Error{ErrorCode::BadInput, "--" + name + " must be a positive number, not \"" + *v + "\""};
 }
 
 Result<std::optional<int>> Args::integer(const std::string& name, int min, int max) const {

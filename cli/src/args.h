@@ -31,6 +31,8 @@ class Args {
   [[nodiscard]] Result<std::string> required(const std::string& name) const;
   /// An integer option within [min, max], or BadInput.
   [[nodiscard]] Result<std::optional<int>> integer(const std::string& name, int min, int max) const;
+  /// A finite positive number option, `fallback` when absent, or BadInput.
+  [[nodiscard]] Result<double> positive(const std::string& name, double fallback) const;
 
  private:
   std::map<std::string, std::string> values_;

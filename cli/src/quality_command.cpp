@@ -16,18 +16,6 @@ namespace recto::cli {
 namespace fs = std::filesystem;
 namespace {
 
-Result<double> positiveNumber(const Args& args, const std::string& name, double fallback) {
-  auto v = args.value(name);
-  if (!v) return fallback;
-  try {
-    std::size_t used = 0;
-    const double x = std::stod(*v, &used);
-    if (used == v->size() && x > 0) return x;
-  } catch (const std::exception&) {
-  }
-  return Error{ErrorCode::BadInput, "--" + name + " must be a positive number, not \"" + *v + "\""};
-}
-
 void printVerdict(const quality::QualitySummary& s, const quality::QualityThresholds& t) {
   std::cout << "quality: " << quality::toString(s.verdict) << " — " << int(s.fractionAtMinimum * 1000) / 10.0
             << " % of the area at ≥ " << t.minimumDpi << " DPI, " << int(s.fractionAtIdeal * 1000) / 10.0 << " % at ≥ "
@@ -41,11 +29,11 @@ int qualityOfMesh(const Args& args) {
   for (const auto* r : {&meshPath, &camerasPath, &outPath}) {
     if (!*r) return fail(r->error());
   }
-  auto mmPerUnit = positiveNumber(args, "mm-per-unit", 1.0);
+  auto mmPerUnit = args.positive("mm-per-unit", 1.0);
   if (!mmPerUnit) return fail(mmPerUnit.error());
   quality::QualityThresholds thresholds;
-  auto minimum = positiveNumber(args, "minimum-dpi", thresholds.minimumDpi);
-  auto ideal = positiveNumber(args, "ideal-dpi", thresholds.idealDpi);
+  auto minimum = args.positive("minimum-dpi", thresholds.minimumDpi);
+  auto ideal = args.positive("ideal-dpi", thresholds.idealDpi);
   if (!minimum) return fail(minimum.error());
   if (!ideal) return fail(ideal.error());
   thresholds.minimumDpi = *minimum;

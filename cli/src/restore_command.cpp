@@ -15,18 +15,6 @@ namespace recto::cli {
 namespace fs = std::filesystem;
 namespace {
 
-Result<double> positiveNumber(const Args& args, const std::string& name, double fallback) {
-  auto v = args.value(name);
-  if (!v) return fallback;
-  try {
-    std::size_t used = 0;
-    const double x = std::stod(*v, &used);
-    if (used == v->size() && x > 0 && std::isfinite(x)) return x;
-  } catch (const std::exception&) {
-  }
-  return Error{ErrorCode::BadInput, "--" + name + " must be a positive number, not \"" + *v + "\""};
-}
-
 void printResult(const restore::RestoreSideResult& r, const fs::path& out, bool json) {
   if (json) {
     nlohmann::json j = nlohmann::json::parse(r.reportJson);
@@ -45,7 +33,7 @@ void printResult(const restore::RestoreSideResult& r, const fs::path& out, bool 
 
 Result<restore::RestoreSideOptions> sideOptions(const Args& args, int faces) {
   restore::RestoreSideOptions options;
-  auto dpi = positiveNumber(args, "dpi", 600.0);
+  auto dpi = args.positive("dpi", 600.0);
   if (!dpi) return dpi.error();
   options.dpi = *dpi;
   options.automatic = args.flag("auto");
