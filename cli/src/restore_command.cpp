@@ -31,7 +31,9 @@ void printResult(const restore::RestoreSideResult& r, const fs::path& out, bool 
   std::cout << "  " << (out / "flat.obj").string() << ", " << (out / "report.json").string() << "\n";
 }
 
-Result<restore::RestoreSideOptions> sideOptions(const Args& args, int faces) {
+// `meshPath` is read only to check a constraints file's faces against it (the restoration
+// reads the mesh itself).
+Result<restore::RestoreSideOptions> sideOptions(const Args& args, const fs::path& meshPath) {
   restore::RestoreSideOptions options;
   auto dpi = args.positive("dpi", 600.0);
   if (!dpi) return dpi.error();
@@ -39,7 +41,9 @@ Result<restore::RestoreSideOptions> sideOptions(const Args& args, int faces) {
   options.automatic = args.flag("auto");
   options.normaliseColour = args.flag("normalise-colour");
   if (auto path = args.value("constraints")) {
-    auto set = restore::readConstraints(*path, faces);
+    auto mesh = mesh::readObj(meshPath);
+    if (!mesh) return mesh.error();
+    auto set = restore::readConstraints(*path, int(mesh->F.rows()));
     if (!set) return set.error();
     options.constraints = std::move(set).value();
   }
@@ -56,9 +60,7 @@ int restoreFolio(const Args& args) {
     if (!book) return fail(book.error());
     auto run = jobs::latestReconstructionMesh(**book, *side);
     if (!run) return fail(run.error());
-    auto faces = mesh::readObj(*run);
-    if (!faces) return fail(faces.error());
-    auto options = sideOptions(args, int(faces->F.rows()));
+    auto options = sideOptions(args, *run);
     if (!options) return fail(options.error());
     TerminalProgress progress(!args.flag("json"));
     auto done = jobs::restoreSideInBook(**book, *side, *options, progress.context());
@@ -70,9 +72,7 @@ int restoreFolio(const Args& args) {
   if (!meshPath) return fail(meshPath.error());
   auto out = args.required("out");
   if (!out) return fail(out.error());
-  auto mesh = mesh::readObj(*meshPath);
-  if (!mesh) return fail(mesh.error());
-  auto options = sideOptions(args, int(mesh->F.rows()));
+  auto options = sideOptions(args, *meshPath);
   if (!options) return fail(options.error());
   TerminalProgress progress(!args.flag("json"));
   auto done = restore::restoreTexturedMesh(*meshPath, *out, *options, progress.context());
