@@ -5,10 +5,12 @@
 #include "command_line.h"
 #include "main_window.h"
 #include "recto/core/log.h"
+#include "recto/core/memory_tuning.h"
 #include "recto/core/version.h"
 #include "translations.h"
 
 int main(int argc, char** argv) {
+  recto::keepFreedMemoryForReuse();
   QApplication app(argc, argv);
   QApplication::setOrganizationName(QStringLiteral("Recto"));
   QApplication::setApplicationName(QStringLiteral("Recto"));

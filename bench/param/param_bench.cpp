@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "recto/core/memory_tuning.h"
 #include "recto/mesh/topology.h"
 #include "recto/param/arap.h"
 #include "recto/param/direction_field.h"
@@ -98,6 +99,7 @@ void row(const char* what, int faces, double ours, double cgal, const char* targ
 }  // namespace
 
 int main(int argc, char** argv) {
+  recto::keepFreedMemoryForReuse();  // as the product's mains do: timings match the tools
   int runs = 3;
   bool cgal = true, large = true;
   std::string only;  // run only the groups whose key contains this (lscm, arap, patch, fields, injective)

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "dense_truth.h"
+#include "recto/core/memory_tuning.h"
 #include "recto/mesh/mesh_io.h"
 #include "recto/reconstruct/colmap_model.h"
 #include "recto/reconstruct/dense_stereo.h"
@@ -20,6 +21,7 @@
 namespace fs = std::filesystem;
 
 int main(int argc, char** argv) {
+  recto::keepFreedMemoryForReuse();  // as the product's mains do: timings match the tools
   if (argc < 2) {
     std::fprintf(stderr, "usage: bench_dense FOLIO [--runs N] [--threads N] [--max-image-size PX] [--iterations N] [--ply OUT]\n");
     return 2;

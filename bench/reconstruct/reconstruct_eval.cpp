@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "dense_truth.h"
+#include "recto/core/memory_tuning.h"
 #include "recto/mesh/mesh_io.h"
 #include "recto/reconstruct/colmap_model.h"
 
@@ -21,6 +22,7 @@ using namespace recto;
 namespace fs = std::filesystem;
 
 int main(int argc, char** argv) {
+  recto::keepFreedMemoryForReuse();  // as the product's mains do: timings match the tools
   if (argc < 3) {
     std::fprintf(stderr, "usage: bench_reconstruct_eval RUN_DIR FOLIO_DIR\n");
     return 2;

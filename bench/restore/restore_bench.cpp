@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "recto/core/memory_tuning.h"
 #include "recto/restore/flat_raster.h"
 #include "recto/restore/restoration.h"
 #include "recto/restore/restore_metrics.h"
@@ -33,6 +34,7 @@ double median(std::vector<double> v) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  recto::keepFreedMemoryForReuse();  // as the product's mains do: timings match the tools
   int triangles = 50000, runs = 5, rasterRuns = 1;
   std::uint64_t seed = 1;
   std::string preset = "crumpled";

@@ -8,6 +8,7 @@
 #include <iostream>
 #include <string>
 
+#include "recto/core/memory_tuning.h"
 #include "recto/mesh/mesh_io.h"
 #include "recto/restore/auto_constraints.h"
 #include "recto/restore/flat_raster.h"
@@ -33,6 +34,7 @@ int fail(const std::string& what, const Error& e) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  recto::keepFreedMemoryForReuse();  // as the product's mains do: timings match the tools
   if (argc < 2) {
     std::cerr << "usage: bench_restore_eval FOLIO_DIR\n";
     return 2;

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "recto/core/memory_tuning.h"
 #include "recto/synth/synthesize.h"
 
 namespace fs = std::filesystem;
@@ -24,6 +25,7 @@ double cpuSeconds() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  recto::keepFreedMemoryForReuse();  // as the product's mains do: timings match the tools
   int runs = 1, threads = 2, images = 24, width = 1600;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i];
