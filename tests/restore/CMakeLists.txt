@@ -2,11 +2,6 @@ recto_add_test(restore_constraint_io_test SOURCES constraint_io_test.cpp DEPS re
 recto_add_test(restore_colour_normalise_test SOURCES colour_normalise_test.cpp DEPS recto::restore LABELS restore)
 if(TARGET recto_synth)
   recto_add_test(restore_restoration_test SOURCES restoration_test.cpp DEPS recto::restore recto::synth LABELS restore)
-  # An edit on a reused Restorer does not yet reach a fresh solve's map (energy ~1085 vs ~90,
-  # issue 7): that test runs with the "slow" label until it does.
-  set_property(TEST restore_restoration_test APPEND PROPERTY ENVIRONMENT "GTEST_FILTER=-*AddingALine*")
-  add_test(NAME restore_incremental_edit_slow COMMAND restore_restoration_test --gtest_filter=*AddingALine*)
-  set_tests_properties(restore_incremental_edit_slow PROPERTIES TIMEOUT 900 LABELS "restore;slow")
   recto_add_test(restore_cli_test SOURCES restore_cli_test.cpp
                  DEPS recto::restore recto::synth nlohmann_json::nlohmann_json OpenImageIO::OpenImageIO LABELS restore)
 endif()

@@ -90,6 +90,12 @@ struct JacobianFieldSolver::Impl {
 
   /// Adds the tangents of a polyline (central differences of its 3D points) to the faces of its
   /// points; `rotate` turns them by `sign`·90° about the face normal first.
+  // Eigen's fixed-size vectors are not zero-initialized: map::operator[] would start a face's
+  // sum from whatever the heap held (results then depended on earlier solves).
+  static void accumulate(std::map<int, Eigen::Vector3d>& acc, int face, const Eigen::Vector3d& t) {
+    acc.try_emplace(face, Eigen::Vector3d::Zero()).first->second += t;
+  }
+
   void addTangents(const std::vector<SurfacePoint>& pts, bool rotate, double sign, std::map<int, Eigen::Vector3d>& acc) const {
     std::vector<Eigen::Vector3d> P;
     P.reserve(pts.size());
@@ -104,7 +110,7 @@ struct JacobianFieldSolver::Impl {
       if (t.norm() == 0) continue;
       t.normalize();
       if (rotate) t = sign * n.cross(t);
-      acc[f] += t;
+      accumulate(acc, f, t);
     }
   }
 
@@ -185,7 +191,7 @@ Result<Eigen::MatrixX2d> JacobianFieldSolver::textDirections(const ConstraintSet
         for (const auto& [f, d] : own) agreement += linesOnly->row(f).dot(d.transpose());
       }
       const double sign = agreement < 0 ? -1.0 : 1.0;
-      for (const auto& [f, d] : own) acc[f] += sign * d;
+      for (const auto& [f, d] : own) Impl::accumulate(acc, f, sign * d);
     }
   }
   auto field = m.solveDirections(acc, context);

@@ -319,17 +319,6 @@ Result<Restoration> Restorer::solve(const JobContext& context) {
     solved = m.injective.solveFrom(m.last, targets, context);
     report.warmStart = solved && solved->start == param::InjectiveStart::Given;
   }
-  // The barrier energy is not convex: a warm start can settle in a worse local minimum than a
-  // cold start (restoration_test's edit case differs by ~30 mm). Until the warm path is proven
-  // to reach the cold optimum, solve cold too and keep the lower energy — correct, at the price
-  // of edit speed.
-  if (solved && report.warmStart) {
-    auto cold = m.injective.solve(targets, context);
-    if (cold && cold->energy < solved->energy) {
-      solved = std::move(cold);
-      report.warmStart = false;
-    }
-  }
   if (!solved) {
     if (solved.error().code == ErrorCode::Cancelled) return solved.error();
     solved = m.injective.solve(targets, context);
