@@ -2,7 +2,8 @@
 // The similarity between the reconstruction's frame and the truth's comes from the registered
 // camera centres (Umeyama, matched by image name); its scale is the metric scale error. Then:
 // RMS and 95th-percentile distance of the sheet's vertices to the true sheet, and the share of
-// the true sheet's area within 1 mm of the result (true vertices, area-weighted).
+// the true sheet's area within 1 mm of the result (true vertices, area-weighted); and issue 6's
+// accuracy of the QA maps computed from the reconstruction against the true cameras.
 // Usage: bench_reconstruct_eval RUN_DIR FOLIO_DIR
 #include <Eigen/Geometry>
 
@@ -16,7 +17,10 @@
 #include "dense_truth.h"
 #include "recto/core/memory_tuning.h"
 #include "recto/mesh/mesh_io.h"
+#include "recto/quality/effective_dpi.h"
+#include "recto/reconstruct/camera_sampling.h"
 #include "recto/reconstruct/colmap_model.h"
+#include "recto/reconstruct/sheet_texture.h"
 
 using namespace recto;
 namespace fs = std::filesystem;
@@ -120,5 +124,42 @@ int main(int argc, char** argv) {
               reconstruct::test::quantile(d, 0.95));
   std::printf("vertices farther than 10 mm from the true sheet: %d\n", far);
   std::printf("true sheet area within 1 mm of the result: %.1f %%\n", 100.0 * within / area);
+
+  // Issue 6: the reconstruction's DPI and anisotropy (its own cameras, each vertex's
+  // most-weighted camera, as `recto-cli quality` computes them) against the analytic values of
+  // the true camera of the same photograph at the matching point of the true sheet (closest
+  // point of the aligned vertex, true face normal). Vertices over 1 mm from the true sheet are
+  // not compared (they are not the sheet).
+  auto seen = reconstruct::seeSheet(sheet->V, sheet->F, ours->cameras, {}, JobContext::none());
+  if (!seen) {
+    std::fprintf(stderr, "bench_reconstruct_eval: %s\n", seen.error().message.c_str());
+    return 2;
+  }
+  const quality::DpiMaps maps =
+      quality::computeDpiMaps(sheet->V, seen->normals, ours->cameras, seen->visibility, seen->views, 1.0);
+  std::map<std::string, const reconstruct::Camera*> trueCameras;
+  for (const auto& c : truth->cameras) trueCameras[c.imageName] = &c;
+  std::vector<double> dpiError, anisotropyError;
+  for (Eigen::Index v = 0; v < V.rows(); ++v) {
+    if (!std::isfinite(maps.dpi(v)) || maps.camera(v) < 0) continue;
+    const auto it = trueCameras.find(ours->cameras[std::size_t(maps.camera(v))].imageName);
+    if (it == trueCameras.end()) continue;
+    int face = -1;
+    if (!(toTruth.distance(V.row(v).transpose(), &face) <= 1.0) || face < 0) continue;
+    const Eigen::Vector3d a = trueSheet->V.row(trueSheet->F(face, 0)), b = trueSheet->V.row(trueSheet->F(face, 1)),
+                          c = trueSheet->V.row(trueSheet->F(face, 2));
+    const Eigen::Vector3d q = reconstruct::test::closestOnTriangle(V.row(v).transpose(), a, b, c);
+    Eigen::Vector3d n = (b - a).cross(c - a).normalized();
+    if (n.dot(it->second->centre() - q) < 0) n = -n;
+    const reconstruct::Sampling s = reconstruct::samplingAt(*it->second, q, n, 1.0);
+    if (!(s.dpi > 0)) continue;
+    dpiError.push_back(std::abs(maps.dpi(v) - s.dpi) / s.dpi);
+    anisotropyError.push_back(std::abs(maps.anisotropy(v) - s.anisotropy) / s.anisotropy);
+  }
+  std::printf("QA maps vs the true cameras at the true sheet (%zu vertices): DPI relative error median %.2f %%, "
+              "95th %.2f %%; anisotropy median %.2f %%, 95th %.2f %%\n",
+              dpiError.size(), 100 * reconstruct::test::quantile(dpiError, 0.5),
+              100 * reconstruct::test::quantile(dpiError, 0.95), 100 * reconstruct::test::quantile(anisotropyError, 0.5),
+              100 * reconstruct::test::quantile(anisotropyError, 0.95));
   return 0;
 }
