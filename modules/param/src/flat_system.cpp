@@ -143,13 +143,18 @@ bool sameSets(const std::vector<std::vector<SurfacePoint>>& a, const std::vector
   return true;
 }
 
-// Same rows of C (the pins' positions only enter the right-hand side).
-bool sameStructure(const FlatConstraints& a, const FlatConstraints& b) {
-  if (a.pinned.size() != b.pinned.size() || !sameSets(a.sameU, b.sameU) || !sameSets(a.sameV, b.sameV)) return false;
+// The same pinned points (their positions only enter the right-hand side).
+bool samePins(const FlatConstraints& a, const FlatConstraints& b) {
+  if (a.pinned.size() != b.pinned.size()) return false;
   for (std::size_t i = 0; i < a.pinned.size(); ++i) {
     if (!samePoint(a.pinned[i].point, b.pinned[i].point)) return false;
   }
   return true;
+}
+
+// Same rows of C on both axes.
+bool sameStructure(const FlatConstraints& a, const FlatConstraints& b) {
+  return samePins(a, b) && sameSets(a.sameU, b.sameU) && sameSets(a.sameV, b.sameV);
 }
 
 }  // namespace
@@ -163,10 +168,17 @@ Status FlatSystem::setConstraints(const FlatConstraints& constraints) {
     structureReused_ = true;
     return {};
   }
+  // An axis whose rows did not change keeps its elimination and factorization: an added text
+  // line (same v) leaves the u axis as it was, an added margin (same u) the v axis.
+  std::array<bool, 2> keep{false, false};
+  if (hasStructure_ && samePins(structure_, constraints)) {
+    keep[0] = sameSets(structure_.sameU, constraints.sameU);
+    keep[1] = sameSets(structure_.sameV, constraints.sameV);
+  }
   hasStructure_ = false;
-  gaugeVertex_ = F_(0, 0);
-  if (!constraints.pinned.empty()) gaugeVertex_ = -1;
+  gaugeVertex_ = constraints.pinned.empty() ? F_(0, 0) : -1;
   for (int a = 0; a < 2; ++a) {
+    if (keep[std::size_t(a)]) continue;
     std::vector<SparseRow> rows;
     std::vector<double> rhs;
     if (auto s = constraintRows(constraints, F_, FlatAxis(a), rows, rhs); !s) return s;
