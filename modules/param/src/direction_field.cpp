@@ -1,5 +1,6 @@
 #include "recto/param/direction_field.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <complex>
@@ -17,15 +18,36 @@ Status DirectionFieldOptions::Check() const {
   return {};
 }
 
+namespace {
+using Complex = std::complex<double>;
+}  // namespace
+
 struct DirectionFieldSolver::Impl {
   DirectionFieldOptions options;
   TriangleFrames frames;
-  std::vector<int> constrained;
-  std::vector<int> index;  // face → free index, or -(constrained index) − 1
-  int freeCount = 0;
-  detail::SpMatC A;        // free square Hermitian energy (complex z = x + i y per face), lower triangle
-  detail::SpMatC B;        // free × constrained coupling
+  // The smoothness energy Σ_e w_e |z_g − r_e z_f|² over interior edges (f, g), one complex
+  // unknown z = x + i y per face: a #F×#F Hermitian system with the face graph's fill.
+  struct Edge {
+    int f, g;
+    double w;
+    Complex r;     // z_g = r z_f carries a vector of f's frame to g's keeping its angle with the edge
+    int offDiag;   // index of the (max, min) entry in A's values
+  };
+  std::vector<Edge> edges;
+  std::vector<int> diagonal;  // index of (f, f) in A's values
+  // Every face is an unknown; a constrained face's row and column become the identity (its
+  // couplings move to the right-hand side), so the pattern — and its symbolic analysis — does
+  // not depend on which faces are constrained.
+  detail::SpMatC A;  // lower triangle
   detail::ComplexSparseCholesky chol;
+  bool meshReady = false, factorReady = false;
+  std::vector<int> constrained;
+  std::vector<int> slot;  // face → constrained index, or −1
+  struct Coupling {
+    int free, constrainedIndex;
+    Complex coefficient;  // H(free, constrained)
+  };
+  std::vector<Coupling> couplings;
 };
 
 DirectionFieldSolver::DirectionFieldSolver(DirectionFieldOptions options) : impl_(std::make_unique<Impl>()) {
@@ -35,27 +57,14 @@ DirectionFieldSolver::~DirectionFieldSolver() = default;
 DirectionFieldSolver::DirectionFieldSolver(DirectionFieldSolver&&) noexcept = default;
 DirectionFieldSolver& DirectionFieldSolver::operator=(DirectionFieldSolver&&) noexcept = default;
 
-Status DirectionFieldSolver::analyze(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F,
-                                     const std::vector<int>& constrainedFaces) {
+Status DirectionFieldSolver::setMesh(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F) {
   Impl& m = *impl_;
+  m.meshReady = m.factorReady = false;
   if (auto s = m.options.Check(); !s) return s;
   detail::MeshTopologyInfo info;
   if (auto s = detail::validateForParam(V, F, detail::TopologyRequirement::ManifoldEdges, &info); !s) return s;
-  if (constrainedFaces.empty()) return Error{ErrorCode::BadInput, "a direction field needs at least one constrained face"};
   const int nf = int(F.rows());
   m.frames = triangleFrames(V, F);
-  m.constrained = constrainedFaces;
-  m.index.assign(std::size_t(nf), 0);
-  for (std::size_t i = 0; i < constrainedFaces.size(); ++i) {
-    const int f = constrainedFaces[i];
-    if (f < 0 || f >= nf) return Error{ErrorCode::BadInput, "constrained face " + std::to_string(f) + " is out of range"};
-    if (m.index[std::size_t(f)] < 0) return Error{ErrorCode::BadInput, "face " + std::to_string(f) + " is constrained twice"};
-    m.index[std::size_t(f)] = -int(i) - 1;
-  }
-  m.freeCount = 0;
-  for (int f = 0; f < nf; ++f) {
-    if (m.index[std::size_t(f)] >= 0) m.index[std::size_t(f)] = m.freeCount++;
-  }
   if (!info.valid) {
     // Unoriented or bow-tie meshes (edge-manifold still): take recto::mesh's edge structure.
     const mesh::EdgeTopology topo = mesh::edgeTopology(F, int(V.rows()));
@@ -71,15 +80,12 @@ Status DirectionFieldSolver::analyze(const Eigen::MatrixX3d& V, const Eigen::Mat
       info.edgeF1[e] = topo.edgeFaces(Eigen::Index(e), 1);
     }
   }
-  const auto edgeCount = Eigen::Index(info.edgeV0.size());
-  // The energy Σ_e w_e |z_g − r_e z_f|² is Hermitian in one complex unknown per face: a
-  // #free×#free complex system has the fill of the face graph, a quarter of the nonzeros and
-  // half the factorization work of its real 2×2-block form.
-  using Complex = std::complex<double>;
-  std::vector<Eigen::Triplet<Complex, int>> ta, tb;
-  ta.reserve(std::size_t(edgeCount) * 3 + std::size_t(m.freeCount));
   const int n = m.options.symmetry;
-  for (std::size_t e = 0; e < std::size_t(edgeCount); ++e) {
+  m.edges.clear();
+  m.edges.reserve(info.edgeV0.size());
+  std::vector<Eigen::Triplet<Complex, int>> pattern;
+  pattern.reserve(info.edgeV0.size() + std::size_t(nf));
+  for (std::size_t e = 0; e < info.edgeV0.size(); ++e) {
     const int f = info.edgeF0[e], g = info.edgeF1[e];
     if (g < 0) continue;
     const Eigen::Vector3d edge = V.row(info.edgeV1[e]) - V.row(info.edgeV0[e]);
@@ -87,71 +93,108 @@ Status DirectionFieldSolver::analyze(const Eigen::MatrixX3d& V, const Eigen::Mat
     Complex eg(edge.dot(m.frames.e1.row(g)), edge.dot(m.frames.e2.row(g)));
     ef /= std::abs(ef);
     eg /= std::abs(eg);
-    // z_g = r z_f carries a vector of f's frame to g's keeping its angle with the shared edge.
-    const Complex r = std::pow(eg * std::conj(ef), n);
+    const Complex step = eg * std::conj(ef);
+    Complex r = step;
+    for (int k = 1; k < n; ++k) r *= step;  // integer power: std::pow goes through exp and log
     const double w = edge.squaredNorm() / (m.frames.area(f) + m.frames.area(g));
-    const int i = m.index[std::size_t(f)], j = m.index[std::size_t(g)];
-    // H(f,f) += w, H(g,g) += w, H(g,f) = −w r, H(f,g) = −w r̄.
-    if (i >= 0) ta.emplace_back(i, i, Complex(w, 0));
-    if (j >= 0) ta.emplace_back(j, j, Complex(w, 0));
-    const Complex gf = -w * r;
-    if (i >= 0 && j >= 0) {
-      if (j > i) ta.emplace_back(j, i, gf); else ta.emplace_back(i, j, std::conj(gf));
-    } else if (j >= 0) {
-      tb.emplace_back(j, -i - 1, gf);
-    } else if (i >= 0) {
-      tb.emplace_back(i, -j - 1, std::conj(gf));
-    }
+    m.edges.push_back({f, g, w, r, -1});
+    pattern.emplace_back(std::max(f, g), std::min(f, g), Complex(0, 0));
   }
-  for (int k = 0; k < m.freeCount; ++k) ta.emplace_back(k, k, Complex(0, 0));
-  m.A.resize(m.freeCount, m.freeCount);
-  m.A.setFromTriplets(ta.begin(), ta.end());
+  for (int f = 0; f < nf; ++f) pattern.emplace_back(f, f, Complex(0, 0));
+  m.A.resize(nf, nf);
+  m.A.setFromTriplets(pattern.begin(), pattern.end());
   m.A.makeCompressed();
-  m.B.resize(m.freeCount, Eigen::Index(constrainedFaces.size()));
-  m.B.setFromTriplets(tb.begin(), tb.end());
-  if (m.freeCount > 0) {
-    if (auto s = m.chol.compute(m.A); !s) {
-      return Error{ErrorCode::BadInput, "the direction field is undetermined: some connected piece of the mesh has "
-                                        "no constrained face"};
+  const auto entry = [&](int row, int col) {
+    const int* begin = m.A.innerIndexPtr() + m.A.outerIndexPtr()[col];
+    const int* end = m.A.innerIndexPtr() + m.A.outerIndexPtr()[col + 1];
+    return int(std::lower_bound(begin, end, row) - m.A.innerIndexPtr());
+  };
+  for (auto& e : m.edges) e.offDiag = entry(std::max(e.f, e.g), std::min(e.f, e.g));
+  m.diagonal.resize(std::size_t(nf));
+  for (int f = 0; f < nf; ++f) m.diagonal[std::size_t(f)] = entry(f, f);
+  m.chol.analyze(m.A);
+  m.meshReady = true;
+  return {};
+}
+
+Status DirectionFieldSolver::setConstrainedFaces(const std::vector<int>& constrainedFaces) {
+  Impl& m = *impl_;
+  RECTO_CHECK(m.meshReady, "DirectionFieldSolver::setConstrainedFaces before setMesh");
+  m.factorReady = false;
+  if (constrainedFaces.empty()) return Error{ErrorCode::BadInput, "a direction field needs at least one constrained face"};
+  const int nf = int(m.A.rows());
+  m.slot.assign(std::size_t(nf), -1);
+  for (std::size_t i = 0; i < constrainedFaces.size(); ++i) {
+    const int f = constrainedFaces[i];
+    if (f < 0 || f >= nf) return Error{ErrorCode::BadInput, "constrained face " + std::to_string(f) + " is out of range"};
+    if (m.slot[std::size_t(f)] >= 0) return Error{ErrorCode::BadInput, "face " + std::to_string(f) + " is constrained twice"};
+    m.slot[std::size_t(f)] = int(i);
+  }
+  m.constrained = constrainedFaces;
+  Complex* values = m.A.valuePtr();
+  std::fill(values, values + m.A.nonZeros(), Complex(0, 0));
+  m.couplings.clear();
+  for (const auto& e : m.edges) {
+    const bool freeF = m.slot[std::size_t(e.f)] < 0, freeG = m.slot[std::size_t(e.g)] < 0;
+    // H(f,f) += w, H(g,g) += w, H(g,f) = −w r, H(f,g) = −w r̄.
+    if (freeF) values[m.diagonal[std::size_t(e.f)]] += e.w;
+    if (freeG) values[m.diagonal[std::size_t(e.g)]] += e.w;
+    const Complex gf = -e.w * e.r;
+    if (freeF && freeG) {
+      values[e.offDiag] = e.g > e.f ? gf : std::conj(gf);
+    } else if (freeG) {
+      m.couplings.push_back({e.g, m.slot[std::size_t(e.f)], gf});
+    } else if (freeF) {
+      m.couplings.push_back({e.f, m.slot[std::size_t(e.g)], std::conj(gf)});
     }
   }
+  for (int f : constrainedFaces) values[m.diagonal[std::size_t(f)]] = 1.0;
+  if (auto s = m.chol.factorize(m.A); !s) {
+    return Error{ErrorCode::BadInput, "the direction field is undetermined: some connected piece of the mesh has "
+                                      "no constrained face"};
+  }
+  m.factorReady = true;
   return {};
+}
+
+Status DirectionFieldSolver::analyze(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F,
+                                     const std::vector<int>& constrainedFaces) {
+  if (auto s = setMesh(V, F); !s) return s;
+  return setConstrainedFaces(constrainedFaces);
 }
 
 Result<DirectionFieldResult> DirectionFieldSolver::solve(const Eigen::MatrixX3d& directions) const {
   const Impl& m = *impl_;
-  RECTO_CHECK(!m.index.empty(), "DirectionFieldSolver::solve before analyze");
+  RECTO_CHECK(m.factorReady, "DirectionFieldSolver::solve before a successful analyze");
   if (directions.rows() != Eigen::Index(m.constrained.size())) {
     return Error{ErrorCode::BadInput, "one direction per constrained face is needed"};
   }
   const auto start = std::chrono::steady_clock::now();
   const int n = m.options.symmetry;
+  const int nf = int(m.A.rows());
   Eigen::VectorXcd c(Eigen::Index(m.constrained.size()));
   for (std::size_t i = 0; i < m.constrained.size(); ++i) {
     const int f = m.constrained[i];
     const Eigen::Vector3d d = directions.row(Eigen::Index(i));
-    std::complex<double> z(d.dot(m.frames.e1.row(f)), d.dot(m.frames.e2.row(f)));
+    Complex z(d.dot(m.frames.e1.row(f)), d.dot(m.frames.e2.row(f)));
     if (!std::isfinite(z.real()) || !std::isfinite(z.imag()) || std::abs(z) <= 1e-12 * std::max(d.norm(), 1e-300)) {
       return Error{ErrorCode::BadInput, "the direction on face " + std::to_string(f) +
                                             " is not finite or not tangent to the face"};
     }
     c(Eigen::Index(i)) = std::pow(z / std::abs(z), n);
   }
-  Eigen::VectorXcd x;
+  Eigen::VectorXcd rhs = Eigen::VectorXcd::Zero(nf);
+  for (std::size_t i = 0; i < m.constrained.size(); ++i) rhs(m.constrained[i]) = c(Eigen::Index(i));
+  for (const auto& k : m.couplings) rhs(k.free) -= k.coefficient * c(k.constrainedIndex);
+  const Eigen::VectorXcd x = m.chol.solve(rhs);
   DirectionFieldResult r;
-  if (m.freeCount > 0) {
-    const Eigen::VectorXcd rhs = -(m.B * c);
-    x = m.chol.solve(rhs);
-    const double bn = rhs.norm();
-    const Eigen::VectorXcd res = m.A.selfadjointView<Eigen::Lower>() * x - rhs;
-    r.report.residual = bn > 0 ? res.norm() / bn : res.norm();
-  }
-  const int nf = int(m.index.size());
+  const double bn = rhs.norm();
+  const Eigen::VectorXcd res = m.A.selfadjointView<Eigen::Lower>() * x - rhs;
+  r.report.residual = bn > 0 ? res.norm() / bn : res.norm();
   r.directions.resize(nf, 3);
   r.magnitude.resize(nf);
   for (int f = 0; f < nf; ++f) {
-    const int i = m.index[std::size_t(f)];
-    const std::complex<double> z = i >= 0 ? x(i) : c(-i - 1);
+    const Complex z = m.slot[std::size_t(f)] >= 0 ? c(m.slot[std::size_t(f)]) : x(f);
     r.magnitude(f) = std::abs(z);
     const double angle = std::arg(z) / n;
     r.directions.row(f) = std::cos(angle) * m.frames.e1.row(f) + std::sin(angle) * m.frames.e2.row(f);

@@ -132,7 +132,7 @@ struct JacobianFieldSolver::Impl {
     dirs.conservativeResize(Eigen::Index(faces.size()), 3);
     if (!directionsReady || faces != directionFaces) {
       directionsReady = false;
-      if (auto s = directions.analyze(V, F, faces); !s) return s.error();
+      if (auto s = directions.setConstrainedFaces(faces); !s) return s.error();
       directionFaces = faces;
       directionsReady = true;
       ++directionAnalyses;
@@ -163,6 +163,7 @@ Status JacobianFieldSolver::analyze(const Eigen::MatrixX3d& V, const Eigen::Matr
   impl_->edges = mesh::edgeTopology(F, int(V.rows())).edges;
   impl_->weights = param::restorationEdgeWeights(V, F, impl_->edges, impl_->options.lambda);
   impl_->directionsReady = false;
+  if (auto s = impl_->directions.setMesh(V, F); !s) return s;
   impl_->betaField.ready = impl_->ratioField.ready = false;
   return {};
 }

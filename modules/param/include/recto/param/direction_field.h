@@ -30,7 +30,9 @@ struct DirectionFieldResult {
   SolveReport report;
 };
 
-/// Factorize once per mesh and constrained-face set, solve for any constrained directions.
+/// Checks the mesh and analyses the system's pattern once per mesh (setMesh), factorizes once
+/// per constrained-face set (setConstrainedFaces: numeric work only, so an editor's new line
+/// costs one refactorization), and solves for any constrained directions.
 class DirectionFieldSolver {
  public:
   explicit DirectionFieldSolver(DirectionFieldOptions options = {});
@@ -38,9 +40,12 @@ class DirectionFieldSolver {
   DirectionFieldSolver(DirectionFieldSolver&&) noexcept;
   DirectionFieldSolver& operator=(DirectionFieldSolver&&) noexcept;
 
-  /// V #V×3, F #F×3 (manifold edges), constrainedFaces distinct face indices (at least one per
-  /// connected piece). BadInput for degenerate faces, non-manifold edges, bad indices, or a
-  /// piece without constraint.
+  /// V #V×3, F #F×3 with manifold edges. BadInput for degenerate faces or non-manifold edges.
+  Status setMesh(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F);
+  /// Distinct face indices, at least one per connected piece of the mesh. BadInput for bad
+  /// indices or a piece without constraint.
+  Status setConstrainedFaces(const std::vector<int>& constrainedFaces);
+  /// setMesh + setConstrainedFaces.
   Status analyze(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, const std::vector<int>& constrainedFaces);
   /// directions: #constrained×3 vectors (projected onto their face's plane; need not be unit).
   Result<DirectionFieldResult> solve(const Eigen::MatrixX3d& directions) const;

@@ -71,7 +71,8 @@ class JacobianFieldSolver {
   Status scales(const ConstraintSet& set, JacobianField& field, const JobContext& context = JobContext::none());
   /// The whole field.
   Result<JacobianField> solve(const ConstraintSet& set, const JobContext& context = JobContext::none());
-  /// Direction-field analyses run so far (tests check reuse).
+  /// Direction-field factorizations run so far, one per new set of constrained faces (tests
+  /// check that unchanged faces reuse it).
   [[nodiscard]] int directionAnalyzeCount() const;
 
  private:
