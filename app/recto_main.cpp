@@ -11,6 +11,7 @@
 
 int main(int argc, char** argv) {
   recto::keepFreedMemoryForReuse();
+  recto::ui::prepareHeadlessRun(argc, argv);  // `recto --report-pdf …` needs no display
   QApplication app(argc, argv);
   QApplication::setOrganizationName(QStringLiteral("Recto"));
   QApplication::setApplicationName(QStringLiteral("Recto"));

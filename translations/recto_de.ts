@@ -28,6 +28,37 @@
     </message>
 </context>
 <context>
+    <name>SideJob</name>
+    <message>
+        <source>Reconstruction</source>
+        <translation>Rekonstruktion</translation>
+    </message>
+    <message>
+        <source>Quality assessment</source>
+        <translation>Qualitätsprüfung</translation>
+    </message>
+    <message>
+        <source>Restoration</source>
+        <translation>Restaurierung</translation>
+    </message>
+    <message>
+        <source>running</source>
+        <translation>läuft</translation>
+    </message>
+    <message>
+        <source>done</source>
+        <translation>fertig</translation>
+    </message>
+    <message>
+        <source>failed</source>
+        <translation>fehlgeschlagen</translation>
+    </message>
+    <message>
+        <source>cancelled</source>
+        <translation>abgebrochen</translation>
+    </message>
+</context>
+<context>
     <name>SideStatus</name>
     <message>
         <source>not captured</source>
@@ -97,8 +128,12 @@
         <translation>Beschädigte Pergamentbücher digitalisieren und virtuell restaurieren.</translation>
     </message>
     <message>
-        <source>Book folder (NAME.recto) to open.</source>
-        <translation>Zu öffnender Buchordner (NAME.recto).</translation>
+        <source>Write the QA report REPORT.html as a one-page PDF to the file given as the argument, then exit without opening a window.</source>
+        <translation>Den QS-Bericht REPORT.html als einseitiges PDF in die als Argument angegebene Datei schreiben und ohne Fenster beenden.</translation>
+    </message>
+    <message>
+        <source>Book folder (NAME.recto) to open, or with --report-pdf the PDF to write.</source>
+        <translation>Zu öffnender Buchordner (NAME.recto), oder mit --report-pdf das zu schreibende PDF.</translation>
     </message>
 </context>
 <context>
@@ -170,6 +205,25 @@
     </message>
 </context>
 <context>
+    <name>recto::ui::ImageView</name>
+    <message>
+        <source>Zoom In</source>
+        <translation>Vergrößern</translation>
+    </message>
+    <message>
+        <source>Zoom Out</source>
+        <translation>Verkleinern</translation>
+    </message>
+    <message>
+        <source>Fit</source>
+        <translation>Einpassen</translation>
+    </message>
+    <message>
+        <source>No image</source>
+        <translation>Kein Bild</translation>
+    </message>
+</context>
+<context>
     <name>recto::ui::ImportController</name>
     <message>
         <source>Importing images into %1…</source>
@@ -227,6 +281,53 @@
     <message>
         <source>Import finished</source>
         <translation>Import abgeschlossen</translation>
+    </message>
+</context>
+<context>
+    <name>recto::ui::JobsDock</name>
+    <message>
+        <source>Jobs</source>
+        <translation>Aufträge</translation>
+    </message>
+    <message>
+        <source>Clear finished</source>
+        <translation>Beendete entfernen</translation>
+    </message>
+    <message>
+        <source>Side</source>
+        <translation>Seite</translation>
+    </message>
+    <message>
+        <source>Job</source>
+        <translation>Auftrag</translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation>Status</translation>
+    </message>
+    <message>
+        <source>Progress</source>
+        <translation>Fortschritt</translation>
+    </message>
+    <message>
+        <source>Step</source>
+        <translation>Schritt</translation>
+    </message>
+    <message>
+        <source>Elapsed</source>
+        <translation>Dauer</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <source>Stop this job at its next check</source>
+        <translation>Diesen Auftrag bei der nächsten Prüfung anhalten</translation>
+    </message>
+    <message>
+        <source>cancelling…</source>
+        <translation>wird abgebrochen…</translation>
     </message>
 </context>
 <context>
@@ -461,6 +562,85 @@
     <message>
         <source>Meshes (*.ply *.obj *.off);;All files (*)</source>
         <translation>Netze (*.ply *.obj *.off);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>Open &amp;Quality Report…</source>
+        <translation>&amp;Qualitätsbericht öffnen…</translation>
+    </message>
+    <message>
+        <source>&amp;Reconstruct</source>
+        <translation>&amp;Rekonstruieren</translation>
+    </message>
+    <message>
+        <source>Assess &amp;Quality</source>
+        <translation>&amp;Qualität prüfen</translation>
+    </message>
+    <message>
+        <source>Re&amp;store (automatic constraints)</source>
+        <translation>Res&amp;taurieren (automatische Vorgaben)</translation>
+    </message>
+    <message>
+        <source>Reconstruct the selected side from its photographs (minutes)</source>
+        <translation>Die gewählte Seite aus ihren Fotos rekonstruieren (Minuten)</translation>
+    </message>
+    <message>
+        <source>Effective DPI and anisotropy of the side&apos;s newest reconstruction</source>
+        <translation>Effektive DPI und Anisotropie der neuesten Rekonstruktion der Seite</translation>
+    </message>
+    <message>
+        <source>Flatten the side&apos;s newest reconstruction using its writing</source>
+        <translation>Die neueste Rekonstruktion der Seite anhand ihrer Schrift glätten</translation>
+    </message>
+    <message>
+        <source>&amp;Side</source>
+        <translation>&amp;Seite</translation>
+    </message>
+    <message>
+        <source>Select a side in the Catalogue first.</source>
+        <translation>Wählen Sie zuerst eine Seite im Katalog.</translation>
+    </message>
+    <message>
+        <source>A job is already running on this side.</source>
+        <translation>Für diese Seite läuft bereits ein Auftrag.</translation>
+    </message>
+    <message>
+        <source>%1 of %2 started</source>
+        <translation>%1 von %2 gestartet</translation>
+    </message>
+    <message>
+        <source>%1 of %2: %3</source>
+        <translation>%1 von %2: %3</translation>
+    </message>
+    <message>
+        <source>Cannot open the quality report in %1</source>
+        <translation>Der Qualitätsbericht in %1 kann nicht geöffnet werden</translation>
+    </message>
+    <message>
+        <source>Open a quality report folder (with quality.json)</source>
+        <translation>Ordner eines Qualitätsberichts öffnen (mit quality.json)</translation>
+    </message>
+    <message>
+        <source>Cannot show %1</source>
+        <translation>%1 kann nicht angezeigt werden</translation>
+    </message>
+    <message>
+        <source>The image could not be decoded; the file is at %1.</source>
+        <translation>Das Bild konnte nicht dekodiert werden; die Datei liegt unter %1.</translation>
+    </message>
+    <message>
+        <source>%1 (shown at %2 × %3 pixels)</source>
+        <translation>%1 (angezeigt mit %2 × %3 Pixeln)</translation>
+    </message>
+    <message>
+        <source>Jobs running</source>
+        <translation>Aufträge laufen</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n job(s) still running. Cancel them and quit?</source>
+        <translation>
+                <numerusform>%n Auftrag läuft noch. Abbrechen und beenden?</numerusform>
+                <numerusform>%n Aufträge laufen noch. Abbrechen und beenden?</numerusform>
+            </translation>
     </message>
 </context>
 <context>
@@ -726,6 +906,152 @@
     <message>
         <source>Select a folio or side in the Catalogue.</source>
         <translation>Wählen Sie im Katalog ein Blatt oder eine Seite aus.</translation>
+    </message>
+</context>
+<context>
+    <name>recto::ui::QualityView</name>
+    <message>
+        <source>Export PDF…</source>
+        <translation>PDF exportieren…</translation>
+    </message>
+    <message>
+        <source>Print report.html as one A4 page</source>
+        <translation>report.html als eine A4-Seite drucken</translation>
+    </message>
+    <message>
+        <source>Where</source>
+        <translation>Wo</translation>
+    </message>
+    <message>
+        <source>Kind</source>
+        <translation>Art</translation>
+    </message>
+    <message>
+        <source>Area</source>
+        <translation>Fläche</translation>
+    </message>
+    <message>
+        <source>Mean DPI</source>
+        <translation>Mittlere DPI</translation>
+    </message>
+    <message>
+        <source>Unseen</source>
+        <translation>Ungesehen</translation>
+    </message>
+    <message>
+        <source>Quality report %1</source>
+        <translation>Qualitätsbericht %1</translation>
+    </message>
+    <message>
+        <source>%1 DPI</source>
+        <translation>%1 DPI</translation>
+    </message>
+    <message>
+        <source>PASS (ideal)</source>
+        <translation>BESTANDEN (ideal)</translation>
+    </message>
+    <message>
+        <source>PASS</source>
+        <translation>BESTANDEN</translation>
+    </message>
+    <message>
+        <source>FAIL</source>
+        <translation>NICHT BESTANDEN</translation>
+    </message>
+    <message>
+        <source>A side passes when at least %1 of its area is sampled at %2 or more; it is ideal at %3.</source>
+        <translation>Eine Seite besteht, wenn mindestens %1 ihrer Fläche mit %2 oder mehr erfasst ist; ideal ist sie bei %3.</translation>
+    </message>
+    <message>
+        <source>Area at ≥ %1:</source>
+        <translation>Fläche mit ≥ %1:</translation>
+    </message>
+    <message>
+        <source>5th percentile:</source>
+        <translation>5. Perzentil:</translation>
+    </message>
+    <message>
+        <source>Median:</source>
+        <translation>Median:</translation>
+    </message>
+    <message>
+        <source>Median anisotropy:</source>
+        <translation>Median der Anisotropie:</translation>
+    </message>
+    <message>
+        <source>Sheet area:</source>
+        <translation>Blattfläche:</translation>
+    </message>
+    <message>
+        <source>%1 cm², of which %2 cm² seen by no camera</source>
+        <translation>%1 cm², davon %2 cm² von keiner Kamera gesehen</translation>
+    </message>
+    <message>
+        <source>Sheet area by effective DPI</source>
+        <translation>Blattfläche nach effektiver DPI</translation>
+    </message>
+    <message>
+        <source>effective DPI (the last bar holds all above)</source>
+        <translation>effektive DPI (der letzte Balken enthält alles darüber)</translation>
+    </message>
+    <message>
+        <source>minimum %1</source>
+        <translation>Minimum %1</translation>
+    </message>
+    <message>
+        <source>ideal %1</source>
+        <translation>Ideal %1</translation>
+    </message>
+    <message>
+        <source>Sheet area by anisotropy</source>
+        <translation>Blattfläche nach Anisotropie</translation>
+    </message>
+    <message>
+        <source>anisotropy (1 = square pixels on the sheet; the last bar holds all above)</source>
+        <translation>Anisotropie (1 = quadratische Pixel auf dem Blatt; der letzte Balken enthält alles darüber)</translation>
+    </message>
+    <message>
+        <source>Regions below %1 (retake close-ups there):</source>
+        <translation>Bereiche unter %1 (dort Nahaufnahmen wiederholen):</translation>
+    </message>
+    <message>
+        <source>No region of the sheet is below the minimum.</source>
+        <translation>Kein Bereich des Blatts liegt unter dem Minimum.</translation>
+    </message>
+    <message>
+        <source>%1 cm²</source>
+        <translation>%1 cm²</translation>
+    </message>
+    <message>
+        <source>share of the sheet&apos;s area</source>
+        <translation>Anteil an der Blattfläche</translation>
+    </message>
+    <message>
+        <source>% of area</source>
+        <translation>% der Fläche</translation>
+    </message>
+    <message>
+        <source>Export QA report as PDF</source>
+        <translation>QS-Bericht als PDF exportieren</translation>
+    </message>
+    <message>
+        <source>PDF documents (*.pdf)</source>
+        <translation>PDF-Dokumente (*.pdf)</translation>
+    </message>
+    <message>
+        <source>Cannot export %1</source>
+        <translation>%1 kann nicht exportiert werden</translation>
+    </message>
+</context>
+<context>
+    <name>recto::ui::SideJobsController</name>
+    <message>
+        <source>%1 of %2</source>
+        <translation>%1 von %2</translation>
+    </message>
+    <message>
+        <source>%1 failed</source>
+        <translation>%1 fehlgeschlagen</translation>
     </message>
 </context>
 <context>

@@ -28,6 +28,37 @@
     </message>
 </context>
 <context>
+    <name>SideJob</name>
+    <message>
+        <source>Reconstruction</source>
+        <translation>Reconstruction</translation>
+    </message>
+    <message>
+        <source>Quality assessment</source>
+        <translation>Évaluation de la qualité</translation>
+    </message>
+    <message>
+        <source>Restoration</source>
+        <translation>Restauration</translation>
+    </message>
+    <message>
+        <source>running</source>
+        <translation>en cours</translation>
+    </message>
+    <message>
+        <source>done</source>
+        <translation>terminé</translation>
+    </message>
+    <message>
+        <source>failed</source>
+        <translation>échoué</translation>
+    </message>
+    <message>
+        <source>cancelled</source>
+        <translation>annulé</translation>
+    </message>
+</context>
+<context>
     <name>SideStatus</name>
     <message>
         <source>not captured</source>
@@ -97,8 +128,12 @@
         <translation>Numériser et restaurer virtuellement des livres de parchemin endommagés.</translation>
     </message>
     <message>
-        <source>Book folder (NAME.recto) to open.</source>
-        <translation>Dossier du livre (NOM.recto) à ouvrir.</translation>
+        <source>Write the QA report REPORT.html as a one-page PDF to the file given as the argument, then exit without opening a window.</source>
+        <translation>Écrire le rapport qualité REPORT.html en PDF d’une page dans le fichier donné en argument, puis quitter sans ouvrir de fenêtre.</translation>
+    </message>
+    <message>
+        <source>Book folder (NAME.recto) to open, or with --report-pdf the PDF to write.</source>
+        <translation>Dossier du livre (NOM.recto) à ouvrir, ou avec --report-pdf le PDF à écrire.</translation>
     </message>
 </context>
 <context>
@@ -170,6 +205,25 @@
     </message>
 </context>
 <context>
+    <name>recto::ui::ImageView</name>
+    <message>
+        <source>Zoom In</source>
+        <translation>Zoom avant</translation>
+    </message>
+    <message>
+        <source>Zoom Out</source>
+        <translation>Zoom arrière</translation>
+    </message>
+    <message>
+        <source>Fit</source>
+        <translation>Ajuster</translation>
+    </message>
+    <message>
+        <source>No image</source>
+        <translation>Aucune image</translation>
+    </message>
+</context>
+<context>
     <name>recto::ui::ImportController</name>
     <message>
         <source>Importing images into %1…</source>
@@ -227,6 +281,53 @@
     <message>
         <source>Import finished</source>
         <translation>Importation terminée</translation>
+    </message>
+</context>
+<context>
+    <name>recto::ui::JobsDock</name>
+    <message>
+        <source>Jobs</source>
+        <translation>Tâches</translation>
+    </message>
+    <message>
+        <source>Clear finished</source>
+        <translation>Effacer les terminées</translation>
+    </message>
+    <message>
+        <source>Side</source>
+        <translation>Face</translation>
+    </message>
+    <message>
+        <source>Job</source>
+        <translation>Tâche</translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation>État</translation>
+    </message>
+    <message>
+        <source>Progress</source>
+        <translation>Progression</translation>
+    </message>
+    <message>
+        <source>Step</source>
+        <translation>Étape</translation>
+    </message>
+    <message>
+        <source>Elapsed</source>
+        <translation>Durée</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Annuler</translation>
+    </message>
+    <message>
+        <source>Stop this job at its next check</source>
+        <translation>Arrêter cette tâche à sa prochaine vérification</translation>
+    </message>
+    <message>
+        <source>cancelling…</source>
+        <translation>annulation…</translation>
     </message>
 </context>
 <context>
@@ -461,6 +562,85 @@
     <message>
         <source>Meshes (*.ply *.obj *.off);;All files (*)</source>
         <translation>Maillages (*.ply *.obj *.off);;Tous les fichiers (*)</translation>
+    </message>
+    <message>
+        <source>Open &amp;Quality Report…</source>
+        <translation>Ouvrir un rapport &amp;qualité…</translation>
+    </message>
+    <message>
+        <source>&amp;Reconstruct</source>
+        <translation>&amp;Reconstruire</translation>
+    </message>
+    <message>
+        <source>Assess &amp;Quality</source>
+        <translation>Évaluer la &amp;qualité</translation>
+    </message>
+    <message>
+        <source>Re&amp;store (automatic constraints)</source>
+        <translation>Res&amp;taurer (contraintes automatiques)</translation>
+    </message>
+    <message>
+        <source>Reconstruct the selected side from its photographs (minutes)</source>
+        <translation>Reconstruire la face choisie à partir de ses photos (quelques minutes)</translation>
+    </message>
+    <message>
+        <source>Effective DPI and anisotropy of the side&apos;s newest reconstruction</source>
+        <translation>DPI effectifs et anisotropie de la reconstruction la plus récente de la face</translation>
+    </message>
+    <message>
+        <source>Flatten the side&apos;s newest reconstruction using its writing</source>
+        <translation>Aplanir la reconstruction la plus récente de la face d’après son écriture</translation>
+    </message>
+    <message>
+        <source>&amp;Side</source>
+        <translation>Fa&amp;ce</translation>
+    </message>
+    <message>
+        <source>Select a side in the Catalogue first.</source>
+        <translation>Choisissez d’abord une face dans le catalogue.</translation>
+    </message>
+    <message>
+        <source>A job is already running on this side.</source>
+        <translation>Une tâche est déjà en cours sur cette face.</translation>
+    </message>
+    <message>
+        <source>%1 of %2 started</source>
+        <translation>%1 de %2 lancée</translation>
+    </message>
+    <message>
+        <source>%1 of %2: %3</source>
+        <translation>%1 de %2 : %3</translation>
+    </message>
+    <message>
+        <source>Cannot open the quality report in %1</source>
+        <translation>Impossible d’ouvrir le rapport qualité dans %1</translation>
+    </message>
+    <message>
+        <source>Open a quality report folder (with quality.json)</source>
+        <translation>Ouvrir le dossier d’un rapport qualité (avec quality.json)</translation>
+    </message>
+    <message>
+        <source>Cannot show %1</source>
+        <translation>Impossible d’afficher %1</translation>
+    </message>
+    <message>
+        <source>The image could not be decoded; the file is at %1.</source>
+        <translation>L’image n’a pas pu être décodée ; le fichier se trouve à %1.</translation>
+    </message>
+    <message>
+        <source>%1 (shown at %2 × %3 pixels)</source>
+        <translation>%1 (affichée en %2 × %3 pixels)</translation>
+    </message>
+    <message>
+        <source>Jobs running</source>
+        <translation>Tâches en cours</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n job(s) still running. Cancel them and quit?</source>
+        <translation>
+                <numerusform>%n tâche encore en cours. L’annuler et quitter ?</numerusform>
+                <numerusform>%n tâches encore en cours. Les annuler et quitter ?</numerusform>
+            </translation>
     </message>
 </context>
 <context>
@@ -726,6 +906,152 @@
     <message>
         <source>Select a folio or side in the Catalogue.</source>
         <translation>Sélectionnez un folio ou une face dans le catalogue.</translation>
+    </message>
+</context>
+<context>
+    <name>recto::ui::QualityView</name>
+    <message>
+        <source>Export PDF…</source>
+        <translation>Exporter en PDF…</translation>
+    </message>
+    <message>
+        <source>Print report.html as one A4 page</source>
+        <translation>Imprimer report.html sur une page A4</translation>
+    </message>
+    <message>
+        <source>Where</source>
+        <translation>Où</translation>
+    </message>
+    <message>
+        <source>Kind</source>
+        <translation>Type</translation>
+    </message>
+    <message>
+        <source>Area</source>
+        <translation>Surface</translation>
+    </message>
+    <message>
+        <source>Mean DPI</source>
+        <translation>DPI moyens</translation>
+    </message>
+    <message>
+        <source>Unseen</source>
+        <translation>Non vue</translation>
+    </message>
+    <message>
+        <source>Quality report %1</source>
+        <translation>Rapport qualité %1</translation>
+    </message>
+    <message>
+        <source>%1 DPI</source>
+        <translation>%1 DPI</translation>
+    </message>
+    <message>
+        <source>PASS (ideal)</source>
+        <translation>RÉUSSI (idéal)</translation>
+    </message>
+    <message>
+        <source>PASS</source>
+        <translation>RÉUSSI</translation>
+    </message>
+    <message>
+        <source>FAIL</source>
+        <translation>ÉCHEC</translation>
+    </message>
+    <message>
+        <source>A side passes when at least %1 of its area is sampled at %2 or more; it is ideal at %3.</source>
+        <translation>Une face est acceptée quand au moins %1 de sa surface est échantillonnée à %2 ou plus ; elle est idéale à %3.</translation>
+    </message>
+    <message>
+        <source>Area at ≥ %1:</source>
+        <translation>Surface à ≥ %1 :</translation>
+    </message>
+    <message>
+        <source>5th percentile:</source>
+        <translation>5e centile :</translation>
+    </message>
+    <message>
+        <source>Median:</source>
+        <translation>Médiane :</translation>
+    </message>
+    <message>
+        <source>Median anisotropy:</source>
+        <translation>Anisotropie médiane :</translation>
+    </message>
+    <message>
+        <source>Sheet area:</source>
+        <translation>Surface du feuillet :</translation>
+    </message>
+    <message>
+        <source>%1 cm², of which %2 cm² seen by no camera</source>
+        <translation>%1 cm², dont %2 cm² vus par aucune caméra</translation>
+    </message>
+    <message>
+        <source>Sheet area by effective DPI</source>
+        <translation>Surface du feuillet par DPI effectifs</translation>
+    </message>
+    <message>
+        <source>effective DPI (the last bar holds all above)</source>
+        <translation>DPI effectifs (la dernière barre contient tout au-delà)</translation>
+    </message>
+    <message>
+        <source>minimum %1</source>
+        <translation>minimum %1</translation>
+    </message>
+    <message>
+        <source>ideal %1</source>
+        <translation>idéal %1</translation>
+    </message>
+    <message>
+        <source>Sheet area by anisotropy</source>
+        <translation>Surface du feuillet par anisotropie</translation>
+    </message>
+    <message>
+        <source>anisotropy (1 = square pixels on the sheet; the last bar holds all above)</source>
+        <translation>anisotropie (1 = pixels carrés sur le feuillet ; la dernière barre contient tout au-delà)</translation>
+    </message>
+    <message>
+        <source>Regions below %1 (retake close-ups there):</source>
+        <translation>Zones sous %1 (y refaire des gros plans) :</translation>
+    </message>
+    <message>
+        <source>No region of the sheet is below the minimum.</source>
+        <translation>Aucune zone du feuillet n’est sous le minimum.</translation>
+    </message>
+    <message>
+        <source>%1 cm²</source>
+        <translation>%1 cm²</translation>
+    </message>
+    <message>
+        <source>share of the sheet&apos;s area</source>
+        <translation>part de la surface du feuillet</translation>
+    </message>
+    <message>
+        <source>% of area</source>
+        <translation>% de la surface</translation>
+    </message>
+    <message>
+        <source>Export QA report as PDF</source>
+        <translation>Exporter le rapport qualité en PDF</translation>
+    </message>
+    <message>
+        <source>PDF documents (*.pdf)</source>
+        <translation>Documents PDF (*.pdf)</translation>
+    </message>
+    <message>
+        <source>Cannot export %1</source>
+        <translation>Impossible d’exporter %1</translation>
+    </message>
+</context>
+<context>
+    <name>recto::ui::SideJobsController</name>
+    <message>
+        <source>%1 of %2</source>
+        <translation>%1 de %2</translation>
+    </message>
+    <message>
+        <source>%1 failed</source>
+        <translation>%1 a échoué</translation>
     </message>
 </context>
 <context>

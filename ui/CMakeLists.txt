@@ -38,3 +38,17 @@ qt_add_translations(recto_ui
   TS_FILES ${CMAKE_SOURCE_DIR}/translations/recto_de.ts ${CMAKE_SOURCE_DIR}/translations/recto_fr.ts
   RESOURCE_PREFIX /i18n
   LUPDATE_OPTIONS -no-obsolete -locations none)
+
+# Side jobs (reconstruct, QA, restore) run from the workstation, the Jobs dock, the QA view
+# with its Qt Charts histograms, and the report's PDF export.
+find_package(Qt6 6.4 REQUIRED COMPONENTS Charts GLOBAL)
+target_sources(recto_ui PRIVATE
+  report_pdf.cpp
+  side_jobs_controller.cpp
+  docks/jobs_dock.cpp
+  views/image_view.cpp
+  views/quality_view.cpp)
+target_link_libraries(recto_ui PUBLIC Qt6::Charts recto::jobs)
+if(TARGET recto_restore)
+  target_compile_definitions(recto_ui PRIVATE RECTO_HAVE_RESTORE=1)
+endif()

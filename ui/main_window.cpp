@@ -21,6 +21,7 @@
 #include "dialogs/new_book_dialog.h"
 #include "dialogs/preferences_dialog.h"
 #include "docks/catalogue_dock.h"
+#include "docks/jobs_dock.h"
 #include "docks/log_dock.h"
 #include "docks/paradata_dock.h"
 #include "docks/properties_dock.h"
@@ -29,7 +30,9 @@
 #include "qt_text.h"
 #include "recent_books.h"
 #include "recto/core/version.h"
+#include "views/image_view.h"
 #include "views/mesh_viewer.h"
+#include "views/quality_view.h"
 #include "views/side_view.h"
 
 namespace recto::ui {
@@ -41,6 +44,7 @@ MainWindow::MainWindow(QWidget* parent)
       properties_(new PropertiesDock(this)),
       paradata_(new ParadataDock(this)),
       log_(new LogDock(this)),
+      jobs_(new JobsDock(this)),
       summary_(new QLabel) {
   setObjectName(QStringLiteral("MainWindow"));
   setWindowTitle(tr("Recto"));
@@ -56,7 +60,9 @@ MainWindow::MainWindow(QWidget* parent)
   addDockWidget(Qt::RightDockWidgetArea, properties_);
   addDockWidget(Qt::BottomDockWidgetArea, paradata_);
   addDockWidget(Qt::BottomDockWidgetArea, log_);
+  addDockWidget(Qt::BottomDockWidgetArea, jobs_);
   tabifyDockWidget(paradata_, log_);
+  tabifyDockWidget(log_, jobs_);
   paradata_->raise();
   resizeDocks({catalogue_, properties_}, {350, 290}, Qt::Horizontal);
   resizeDocks({paradata_}, {200}, Qt::Vertical);
@@ -71,6 +77,8 @@ MainWindow::MainWindow(QWidget* parent)
   connect(catalogue_, &CatalogueDock::addFolioRequested, this, &MainWindow::showAddFolioDialog);
   connect(catalogue_, &CatalogueDock::importRequested, this,
           [this](qint64 sideId, const QStringList& files) { importImages(sideId, files); });
+  catalogue_->setSideActions({action(QStringLiteral("reconstruct")), action(QStringLiteral("assessQuality")),
+                              action(QStringLiteral("restore"))});
 
   QSettings settings;
   restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
@@ -83,6 +91,7 @@ MainWindow::~MainWindow() {
   // Views and docks refer to the session: let go of them before it closes.
   mdi_->closeAllSubWindows();
   for (QMdiSubWindow* window : mdi_->subWindowList()) delete window;
+  closeSideJobs();
   catalogue_->setSession(nullptr);
   properties_->setSession(nullptr);
   paradata_->setSession(nullptr);
@@ -106,6 +115,8 @@ void MainWindow::createActions() {
           &MainWindow::showOpenBookDialog);
   connect(addAction(QStringLiteral("openMesh"), tr("Open &Mesh…"), QKeySequence(Qt::CTRL | Qt::Key_M)),
           &QAction::triggered, this, &MainWindow::showOpenMeshDialog);
+  connect(addAction(QStringLiteral("openQualityReport"), tr("Open &Quality Report…"), QKeySequence()),
+          &QAction::triggered, this, &MainWindow::showOpenQualityReportDialog);
   connect(addAction(QStringLiteral("closeBook"), tr("&Close Book"), QKeySequence()), &QAction::triggered, this,
           &MainWindow::closeBook);
   QAction* quit = addAction(QStringLiteral("quit"), tr("&Quit"), QKeySequence(Qt::CTRL | Qt::Key_Q));
@@ -140,6 +151,17 @@ void MainWindow::createActions() {
           [this] { mdi_->setViewMode(QMdiArea::TabbedView); });
   connect(addAction(QStringLiteral("about"), tr("&About Recto"), QKeySequence()), &QAction::triggered, this,
           &MainWindow::showAbout);
+
+  // The Side menu: each runs a headless job of recto::jobs on the selected side.
+  connect(addAction(QStringLiteral("reconstruct"), tr("&Reconstruct"), QKeySequence(Qt::CTRL | Qt::Key_R)),
+          &QAction::triggered, this, [this] { runOnCurrentSide(SideJobKind::Reconstruct); });
+  connect(addAction(QStringLiteral("assessQuality"), tr("Assess &Quality"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Q)),
+          &QAction::triggered, this, [this] { runOnCurrentSide(SideJobKind::AssessQuality); });
+  connect(addAction(QStringLiteral("restore"), tr("Re&store (automatic constraints)"), QKeySequence()),
+          &QAction::triggered, this, [this] { runOnCurrentSide(SideJobKind::Restore); });
+  action(QStringLiteral("reconstruct"))->setStatusTip(tr("Reconstruct the selected side from its photographs (minutes)"));
+  action(QStringLiteral("assessQuality"))->setStatusTip(tr("Effective DPI and anisotropy of the side's newest reconstruction"));
+  action(QStringLiteral("restore"))->setStatusTip(tr("Flatten the side's newest reconstruction using its writing"));
 }
 
 void MainWindow::createMenus() {
@@ -149,6 +171,7 @@ void MainWindow::createMenus() {
   recentMenu_ = file->addMenu(tr("Recent &Books"));
   connect(recentMenu_, &QMenu::aboutToShow, this, &MainWindow::rebuildRecentMenu);
   file->addAction(action(QStringLiteral("openMesh")));
+  file->addAction(action(QStringLiteral("openQualityReport")));
   file->addAction(action(QStringLiteral("closeBook")));
   file->addSeparator();
   file->addAction(action(QStringLiteral("quit")));
@@ -162,10 +185,16 @@ void MainWindow::createMenus() {
   edit->addSeparator();
   edit->addAction(action(QStringLiteral("preferences")));
 
+  QMenu* side = menuBar()->addMenu(tr("&Side"));
+  side->setObjectName(QStringLiteral("sideMenu"));
+  side->addAction(action(QStringLiteral("reconstruct")));
+  side->addAction(action(QStringLiteral("assessQuality")));
+  side->addAction(action(QStringLiteral("restore")));
+
   viewMenu_ = menuBar()->addMenu(tr("&View"));
   viewMenu_->addAction(action(QStringLiteral("refresh")));
   viewMenu_->addSeparator();
-  for (QDockWidget* dock : std::initializer_list<QDockWidget*>{catalogue_, properties_, paradata_, log_}) {
+  for (QDockWidget* dock : std::initializer_list<QDockWidget*>{catalogue_, properties_, paradata_, log_, jobs_}) {
     viewMenu_->addAction(dock->toggleViewAction());
   }
   viewMenu_->addSeparator();
@@ -204,6 +233,10 @@ void MainWindow::setSession(std::unique_ptr<BookSession> session) {
   catalogue_->setSession(session_.get());
   properties_->setSession(session_.get());
   paradata_->setSession(session_.get());
+  sideJobs_ = new SideJobsController(*session_, this);
+  connect(sideJobs_, &SideJobsController::busyChanged, this, &MainWindow::updateActions);
+  connect(sideJobs_, &SideJobsController::jobFinished, this, &MainWindow::onSideJobFinished);
+  jobs_->setController(sideJobs_);
   RecentBooks::add(session_->rootPath());
   setWindowTitle(tr("%1 — Recto").arg(session_->displayName()));
   setWindowFilePath(session_->rootPath());
@@ -238,6 +271,7 @@ void MainWindow::closeBook() {
   if (!session_) return;
   mdi_->closeAllSubWindows();
   for (QMdiSubWindow* window : mdi_->subWindowList()) delete window;
+  closeSideJobs();
   catalogue_->setSession(nullptr);
   properties_->setSession(nullptr);
   paradata_->setSession(nullptr);
@@ -329,6 +363,85 @@ void MainWindow::showOpenMeshDialog() {
   if (!path.isEmpty()) openMeshView(path);
 }
 
+void MainWindow::closeSideJobs() {
+  jobs_->setController(nullptr);
+  delete sideJobs_;  // cancels its jobs and waits for them, while the book is still open
+  sideJobs_ = nullptr;
+}
+
+void MainWindow::runOnCurrentSide(SideJobKind kind) {
+  if (const std::optional<db::RowId> side = catalogue_->currentSide()) {
+    runSideJob(*side, kind);
+  } else {
+    statusBar()->showMessage(tr("Select a side in the Catalogue first."), 5000);
+  }
+}
+
+SideJob* MainWindow::runSideJob(qint64 sideId, SideJobKind kind) {
+  if (!sideJobs_) return nullptr;
+  SideJob* job = sideJobs_->start(sideId, kind);
+  if (!job) {
+    statusBar()->showMessage(tr("A job is already running on this side."), 5000);
+    return nullptr;
+  }
+  jobs_->show();
+  jobs_->raise();
+  statusBar()->showMessage(tr("%1 of %2 started").arg(sideJobKindName(kind), job->sideLabel()), 5000);
+  return job;
+}
+
+void MainWindow::onSideJobFinished(SideJob* job) {
+  statusBar()->showMessage(
+      tr("%1 of %2: %3").arg(sideJobKindName(job->kind()), job->sideLabel(), sideJobStateName(job->state())), 8000);
+  if (job->state() != SideJobState::Done) return;  // failures went through the ErrorReporter
+  refresh();
+  const QString result = qs(job->outcome().result);
+  switch (job->kind()) {
+    case SideJobKind::Reconstruct: openMeshView(result); break;
+    case SideJobKind::AssessQuality: openQualityView(result); break;
+    case SideJobKind::Restore: openImageView(job->outcome().image, result); break;
+  }
+}
+
+QualityView* MainWindow::openQualityView(const QString& folder) {
+  auto view = std::make_unique<QualityView>();
+  if (auto loaded = view->load(toPath(folder)); !loaded) {
+    showError(this, tr("Cannot open the quality report in %1").arg(QDir::toNativeSeparators(folder)),
+              qs(loaded.error().message));
+    return nullptr;
+  }
+  QMdiSubWindow* window = mdi_->addSubWindow(view.get());
+  window->setAttribute(Qt::WA_DeleteOnClose);
+  window->showMaximized();
+  mdi_->setActiveSubWindow(window);
+  return view.release();
+}
+
+void MainWindow::showOpenQualityReportDialog() {
+  const QString dir = QFileDialog::getExistingDirectory(this, tr("Open a quality report folder (with quality.json)"),
+                                                        session_ ? session_->rootPath() : QString());
+  if (!dir.isEmpty()) openQualityView(dir);
+}
+
+ImageView* MainWindow::openImageView(const QImage& image, const QString& path) {
+  if (image.isNull()) {
+    showError(this, tr("Cannot show %1").arg(QFileInfo(path).fileName()),
+              tr("The image could not be decoded; the file is at %1.").arg(QDir::toNativeSeparators(path)));
+    return nullptr;
+  }
+  auto* view = new ImageView;
+  view->setWindowTitle(QFileInfo(path).fileName());
+  QMdiSubWindow* window = mdi_->addSubWindow(view);
+  window->setAttribute(Qt::WA_DeleteOnClose);
+  window->showMaximized();
+  mdi_->setActiveSubWindow(window);
+  view->setImage(image, tr("%1 (shown at %2 × %3 pixels)")
+                            .arg(QDir::toNativeSeparators(path))
+                            .arg(image.width())
+                            .arg(image.height()));
+  return view;
+}
+
 void MainWindow::refresh() {
   if (!session_) return;
   catalogue_->refresh();
@@ -357,6 +470,9 @@ void MainWindow::updateActions() {
   action(QStringLiteral("addFolio"))->setEnabled(open);
   action(QStringLiteral("refresh"))->setEnabled(open);
   action(QStringLiteral("import"))->setEnabled(open);
+  const std::optional<db::RowId> side = open ? catalogue_->currentSide() : std::nullopt;
+  const bool sideFree = side && sideJobs_ && !sideJobs_->isBusy(*side);
+  for (const char* name : {"reconstruct", "assessQuality", "restore"}) action(QLatin1String(name))->setEnabled(sideFree);
   QAction* undo = action(QStringLiteral("undo"));
   QAction* redo = action(QStringLiteral("redo"));
   QUndoStack* stack = open ? session_->undoStack() : nullptr;
@@ -428,6 +544,14 @@ void MainWindow::showAbout() {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
+  if (sideJobs_ && sideJobs_->runningCount() > 0) {
+    const auto answer = QMessageBox::question(
+        this, tr("Jobs running"), tr("%n job(s) still running. Cancel them and quit?", nullptr, sideJobs_->runningCount()));
+    if (answer != QMessageBox::Yes) {
+      event->ignore();
+      return;
+    }
+  }
   if (lastImport_ && lastImport_->isRunning()) {
     const auto answer = QMessageBox::question(
         this, tr("Import running"), tr("An import is still running. Stop it after the current file and quit?"));

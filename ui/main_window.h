@@ -9,6 +9,7 @@
 
 #include "import_controller.h"
 #include "recto/db/records.h"
+#include "side_jobs_controller.h"
 
 class QAction;
 class QLabel;
@@ -20,10 +21,13 @@ namespace recto::ui {
 
 class BookSession;
 class CatalogueDock;
+class ImageView;
+class JobsDock;
 class LogDock;
 class ParadataDock;
 class PropertiesDock;
 class MeshViewer;
+class QualityView;
 class SideView;
 
 class MainWindow : public QMainWindow {
@@ -37,6 +41,9 @@ class MainWindow : public QMainWindow {
   [[nodiscard]] PropertiesDock* propertiesDock() const { return properties_; }
   [[nodiscard]] ParadataDock* paradataDock() const { return paradata_; }
   [[nodiscard]] LogDock* logDock() const { return log_; }
+  [[nodiscard]] JobsDock* jobsDock() const { return jobs_; }
+  /// The side jobs of the open book (null without one).
+  [[nodiscard]] SideJobsController* sideJobs() const { return sideJobs_; }
   [[nodiscard]] QMdiArea* mdiArea() const { return mdi_; }
   /// The open view of `sideId`, if any.
   [[nodiscard]] SideView* sideView(db::RowId sideId) const;
@@ -61,6 +68,13 @@ class MainWindow : public QMainWindow {
   /// Opens a mesh file (e.g. a reconstruction or a quality.ply) in a 3D view; null on failure.
   MeshViewer* openMeshView(const QString& path);
   void showOpenMeshDialog();
+  /// Starts `kind` on side `sideId` (the Side menu's actions); null when it cannot start.
+  SideJob* runSideJob(qint64 sideId, recto::ui::SideJobKind kind);
+  /// Opens a quality report folder (quality.json, quality.ply) in the QA view; null on failure.
+  QualityView* openQualityView(const QString& folder);
+  void showOpenQualityReportDialog();
+  /// Shows `image` (read from `path`) in a zoomable document window.
+  ImageView* openImageView(const QImage& image, const QString& path);
 
   void showNewBookDialog();
   void showOpenBookDialog();
@@ -87,6 +101,9 @@ class MainWindow : public QMainWindow {
   void rebuildRecentMenu();
   void onSelectionChanged(qint64 folioId, qint64 sideId);
   void onError(const QString& what, const QString& message);
+  void onSideJobFinished(SideJob* job);
+  void runOnCurrentSide(SideJobKind kind);
+  void closeSideJobs();
   QAction* addAction(const QString& name, const QString& text, const QKeySequence& shortcut);
 
   std::unique_ptr<BookSession> session_;
@@ -95,6 +112,8 @@ class MainWindow : public QMainWindow {
   PropertiesDock* properties_;
   ParadataDock* paradata_;
   LogDock* log_;
+  JobsDock* jobs_;
+  SideJobsController* sideJobs_ = nullptr;  // one per open book, deleted before the session
   QLabel* summary_;
   QMenu* recentMenu_ = nullptr;
   QMenu* viewMenu_ = nullptr;

@@ -1,5 +1,6 @@
 #include "docks/catalogue_dock.h"
 
+#include <QAction>
 #include <QHeaderView>
 #include <QLineEdit>
 #include <QMenu>
@@ -170,6 +171,13 @@ void CatalogueDock::showContextMenu(const QPoint& pos) {
     menu.addSeparator();
     menu.addAction(tr("Open side"), this, [this, sideId] { emit sideActivated(sideId); });
     menu.addAction(tr("Import images…"), this, [this, sideId] { emit importRequested(sideId, {}); });
+    if (!sideActions_.isEmpty()) {
+      // The side actions work on the current side and update their enabled state when it
+      // changes: make the clicked side current before the menu shows them.
+      select(source.siblingAtColumn(0));
+      menu.addSeparator();
+      menu.addActions(sideActions_);
+    }
   }
   menu.addSeparator();
   menu.addAction(tr("Expand all"), view_, &QTreeView::expandAll);

@@ -1,6 +1,7 @@
 #pragma once
 /// The Catalogue dock: the book's tree (book → group → folio → side) with a filter box,
-/// a context menu (add folio, import images, open side) and drops of image files on sides.
+/// a context menu (add folio, import images, open side, the side jobs) and drops of image
+/// files on sides.
 #include <QDockWidget>
 #include <QSet>
 
@@ -8,6 +9,7 @@
 
 #include "recto/db/records.h"
 
+class QAction;
 class QLineEdit;
 class QSortFilterProxyModel;
 class QTreeView;
@@ -23,6 +25,9 @@ class CatalogueDock : public QDockWidget {
   explicit CatalogueDock(QWidget* parent = nullptr);
 
   void setSession(BookSession* session);
+  /// Actions on the current side (Reconstruct, Assess Quality, Restore) that the context menu
+  /// of a side offers; right-clicking a side makes it current first, so they apply to it.
+  void setSideActions(const QList<QAction*>& actions) { sideActions_ = actions; }
   [[nodiscard]] CatalogueModel* model() const { return model_; }
   [[nodiscard]] QSortFilterProxyModel* proxy() const { return proxy_; }
   [[nodiscard]] QTreeView* view() const { return view_; }
@@ -60,6 +65,7 @@ class CatalogueDock : public QDockWidget {
   QSortFilterProxyModel* proxy_;
   QTreeView* view_;
   QLineEdit* filter_;
+  QList<QAction*> sideActions_;
   QSet<QString> expanded_;
   QSet<QString> seen_;
   QString currentKey_;
