@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <random>
@@ -98,6 +99,10 @@ std::optional<fs::path> sharedData() {
 ProcessResult runProcess(const fs::path& program, const std::vector<std::string>& args) {
   TempDir capture;
   const fs::path outFile = capture / "out", errFile = capture / "err";
+  // The child's freopen flushes the buffers it inherited into the test's own output: empty
+  // them first, or every child prints the test's pending lines again.
+  std::fflush(stdout);
+  std::fflush(stderr);
   const pid_t pid = ::fork();
   if (pid < 0) throw std::runtime_error("fork failed");
   if (pid == 0) {

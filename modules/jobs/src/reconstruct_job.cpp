@@ -65,7 +65,8 @@ Result<SideReconstruction> reconstructSideInBook(db::Book& book, const std::stri
   const std::vector<db::ImageRecord> images = catalogue.images(side->id);
   if (images.size() < 3) {
     return Error{ErrorCode::BadInput, "side " + side->label() + " has " + std::to_string(images.size()) +
-                                          " photographs; a reconstruction needs at least 3"};
+                                          (images.size() == 1 ? " photograph" : " photographs") +
+                                          "; a reconstruction needs at least 3"};
   }
   std::vector<std::string> inputHashes;
   for (const auto& image : images) inputHashes.push_back(image.sha256);

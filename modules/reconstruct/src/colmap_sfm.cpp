@@ -172,7 +172,15 @@ Result<SfmResult> runColmapSfm(const fs::path& imageFolder, const fs::path& runF
   };
   for (const Step& step : steps) {
     if (context.stopRequested()) return Error{ErrorCode::Cancelled, "structure from motion cancelled"};
-    if (auto s = runStep(step, options, logFile, context); !s) return s.error();
+    if (auto s = runStep(step, options, logFile, context); !s) {
+      // The mapper's own words for "no two photographs could be put together".
+      if (step.command == "mapper" && s.error().message.find("failed to create sparse model") != std::string::npos) {
+        return Error{ErrorCode::BadInput, "COLMAP registered none of the " + std::to_string(inputImages) +
+                                              " photographs (do they overlap and show one scene?) — see " +
+                                              logFile.string()};
+      }
+      return s.error();
+    }
   }
 
   // COLMAP may split the scene into several models; keep the one with most cameras.

@@ -152,15 +152,17 @@ void orientTowardsCameras(mesh::TriangleMesh& sheet, const std::vector<Camera>& 
   }
 }
 
-}  // namespace
-
-Result<ReconstructionReport> reconstructSide(const fs::path& imageFolder, const fs::path& outFolder,
-                                             const ReconstructionOptions& options, const JobContext& context) {
+// The whole chain into the staging folder, renamed to outFolder at the end. `staged` tells
+// whether the staging folder is this run's (it was cleared and created).
+Result<ReconstructionReport> reconstructInto(const fs::path& imageFolder, const fs::path& outFolder,
+                                             const ReconstructionOptions& options, const JobContext& context,
+                                             bool& staged) {
   if (auto s = options.Check(); !s) return s.error();
   std::error_code ec;
   if (!fs::is_directory(imageFolder, ec)) return Error{ErrorCode::NotFound, imageFolder.string() + ": no such folder"};
   const fs::path staging = stagingFolderFor(outFolder);
   if (auto s = prepareFolders(outFolder, staging); !s) return s.error();
+  staged = true;
   ReconstructionReport report;
   auto step = [&](const char* name, Clock::time_point t0) { report.stepSeconds.emplace_back(name, secondsSince(t0)); };
 
@@ -268,6 +270,49 @@ Result<ReconstructionReport> reconstructSide(const fs::path& imageFolder, const 
   }
   context.progress(1.0, "done");
   return report;
+}
+
+// A failed run keeps only its logs, in `failed`/log/, and the message names them there.
+std::string keepLogsOfFailedRun(const fs::path& staging, const fs::path& failed, std::string message) {
+  std::error_code ec;
+  fs::remove_all(failed, ec);  // an earlier failure of the same run name
+  fs::create_directories(failed / "log", ec);
+  if (ec) return message;  // the logs stay in the staging folder the message names
+  for (const fs::path& logs : {staging / "colmap" / "log", staging / "log", staging / "mesh" / "poisson"}) {
+    for (const auto& entry : fs::directory_iterator(logs, ec)) {
+      if (!entry.is_regular_file() || (logs.filename() == "poisson" && entry.path().extension() != ".log")) continue;
+      fs::rename(entry.path(), failed / "log" / entry.path().filename(), ec);
+    }
+    const std::string from = logs.string(), to = (failed / "log").string();
+    for (std::size_t at = message.find(from); at != std::string::npos; at = message.find(from, at + to.size())) {
+      message.replace(at, from.size(), to);
+    }
+  }
+  fs::remove_all(staging, ec);
+  return message;
+}
+
+}  // namespace
+
+fs::path failedFolderFor(const fs::path& outFolder) {
+  const fs::path out = outFolder.lexically_normal();
+  const fs::path name = out.has_filename() ? out.filename() : out.parent_path().filename();
+  const fs::path parent = out.has_filename() ? out.parent_path() : out.parent_path().parent_path();
+  return parent / (name.string() + ".failed");
+}
+
+Result<ReconstructionReport> reconstructSide(const fs::path& imageFolder, const fs::path& outFolder,
+                                             const ReconstructionOptions& options, const JobContext& context) {
+  bool staged = false;
+  auto report = reconstructInto(imageFolder, outFolder, options, context, staged);
+  if (report || !staged) return report;
+  const fs::path staging = stagingFolderFor(outFolder);
+  if (report.error().code == ErrorCode::Cancelled) {
+    std::error_code ec;
+    fs::remove_all(staging, ec);  // asked to stop: nothing to inspect
+    return report.error();
+  }
+  return Error{report.error().code, keepLogsOfFailedRun(staging, failedFolderFor(outFolder), report.error().message)};
 }
 
 }  // namespace recto::reconstruct

@@ -73,9 +73,11 @@ struct ReconstructionReport {
 };
 
 /// Reconstructs the photographs in `imageFolder` into `outFolder` (which must not exist, or
-/// be empty). Errors say which step failed; COLMAP's log stays in the staging folder
-/// `outFolder.parent_path() / ("." + name + ".partial")` for inspection, and a rerun starts
-/// afresh.
+/// be empty), working in the staging folder `outFolder.parent_path() / ("." + name +
+/// ".partial")` renamed into place at the end. Errors say which step failed; a failed run
+/// keeps only its logs (COLMAP's, Poisson's, Recto's) in failedFolderFor(outFolder)/log/, and
+/// the message names them there; a stopped run leaves nothing; a killed one leaves its staging
+/// folder, which the next run clears.
 Result<ReconstructionReport> reconstructSide(const std::filesystem::path& imageFolder,
                                              const std::filesystem::path& outFolder,
                                              const ReconstructionOptions& options,
@@ -83,5 +85,7 @@ Result<ReconstructionReport> reconstructSide(const std::filesystem::path& imageF
 
 /// The staging folder reconstructSide uses for `outFolder`.
 std::filesystem::path stagingFolderFor(const std::filesystem::path& outFolder);
+/// Where a failed run's logs go: `outFolder` + ".failed".
+std::filesystem::path failedFolderFor(const std::filesystem::path& outFolder);
 
 }  // namespace recto::reconstruct
