@@ -17,6 +17,7 @@
 #include "dense_truth.h"
 #include "recto/core/memory_tuning.h"
 #include "recto/mesh/mesh_io.h"
+#include "recto/mesh/triangle_mesh.h"
 #include "recto/quality/effective_dpi.h"
 #include "recto/reconstruct/camera_sampling.h"
 #include "recto/reconstruct/colmap_model.h"
@@ -128,8 +129,8 @@ int main(int argc, char** argv) {
   // Issue 6: the reconstruction's DPI and anisotropy (its own cameras, each vertex's
   // most-weighted camera, as `recto-cli quality` computes them) against the analytic values of
   // the true camera of the same photograph at the matching point of the true sheet (closest
-  // point of the aligned vertex, true face normal). Vertices over 1 mm from the true sheet are
-  // not compared (they are not the sheet).
+  // point of the aligned vertex, the truth's vertex normals interpolated there, as synth's
+  // dpi.ply uses vertex normals). Vertices over 1 mm from the true sheet are not compared.
   auto seen = reconstruct::seeSheet(sheet->V, sheet->F, ours->cameras, {}, JobContext::none());
   if (!seen) {
     std::fprintf(stderr, "bench_reconstruct_eval: %s\n", seen.error().message.c_str());
@@ -139,6 +140,7 @@ int main(int argc, char** argv) {
       quality::computeDpiMaps(sheet->V, seen->normals, ours->cameras, seen->visibility, seen->views, 1.0);
   std::map<std::string, const reconstruct::Camera*> trueCameras;
   for (const auto& c : truth->cameras) trueCameras[c.imageName] = &c;
+  const Eigen::MatrixX3d trueNormals = mesh::vertexNormals(trueSheet->V, trueSheet->F);
   std::vector<double> dpiError, anisotropyError;
   for (Eigen::Index v = 0; v < V.rows(); ++v) {
     if (!std::isfinite(maps.dpi(v)) || maps.camera(v) < 0) continue;
@@ -149,7 +151,13 @@ int main(int argc, char** argv) {
     const Eigen::Vector3d a = trueSheet->V.row(trueSheet->F(face, 0)), b = trueSheet->V.row(trueSheet->F(face, 1)),
                           c = trueSheet->V.row(trueSheet->F(face, 2));
     const Eigen::Vector3d q = reconstruct::test::closestOnTriangle(V.row(v).transpose(), a, b, c);
-    Eigen::Vector3d n = (b - a).cross(c - a).normalized();
+    // The truth's normal field, as synth's dpi.ply uses it: vertex normals, here interpolated.
+    const double twiceArea = (b - a).cross(c - a).norm();
+    const Eigen::Vector3d w((b - q).cross(c - q).norm() / twiceArea, (c - q).cross(a - q).norm() / twiceArea,
+                            (a - q).cross(b - q).norm() / twiceArea);
+    Eigen::Vector3d n = Eigen::Vector3d::Zero();
+    for (int k = 0; k < 3; ++k) n += w(k) * trueNormals.row(trueSheet->F(face, k)).transpose();
+    n.normalize();
     if (n.dot(it->second->centre() - q) < 0) n = -n;
     const reconstruct::Sampling s = reconstruct::samplingAt(*it->second, q, n, 1.0);
     if (!(s.dpi > 0)) continue;
