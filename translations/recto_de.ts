@@ -638,9 +638,9 @@
     <message numerus="yes">
         <source>%n job(s) still running. Cancel them and quit?</source>
         <translation>
-                <numerusform>%n Auftrag läuft noch. Abbrechen und beenden?</numerusform>
-                <numerusform>%n Aufträge laufen noch. Abbrechen und beenden?</numerusform>
-            </translation>
+            <numerusform>%n Auftrag läuft noch. Abbrechen und beenden?</numerusform>
+            <numerusform>%n Aufträge laufen noch. Abbrechen und beenden?</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -664,6 +664,18 @@
     <message>
         <source>%1: %2 (dark blue) to %3 (pale yellow); grey = unseen</source>
         <translation>%1: %2 (dunkelblau) bis %3 (hellgelb); grau = nicht gesehen</translation>
+    </message>
+    <message>
+        <source>Cameras</source>
+        <translation>Kameras</translation>
+    </message>
+    <message>
+        <source>Show the cameras of the reconstruction as lines along their viewing directions (C)</source>
+        <translation>Die Kameras der Rekonstruktion als Linien entlang ihrer Blickrichtung zeigen (C)</translation>
+    </message>
+    <message>
+        <source>The 3D view needs a display with OpenGL (platform: %1).</source>
+        <translation>Die 3D-Ansicht braucht eine Anzeige mit OpenGL (Plattform: %1).</translation>
     </message>
 </context>
 <context>

@@ -638,9 +638,9 @@
     <message numerus="yes">
         <source>%n job(s) still running. Cancel them and quit?</source>
         <translation>
-                <numerusform>%n tâche encore en cours. L’annuler et quitter ?</numerusform>
-                <numerusform>%n tâches encore en cours. Les annuler et quitter ?</numerusform>
-            </translation>
+            <numerusform>%n tâche encore en cours. L’annuler et quitter ?</numerusform>
+            <numerusform>%n tâches encore en cours. Les annuler et quitter ?</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -664,6 +664,18 @@
     <message>
         <source>%1: %2 (dark blue) to %3 (pale yellow); grey = unseen</source>
         <translation>%1 : de %2 (bleu foncé) à %3 (jaune pâle) ; gris = non vu</translation>
+    </message>
+    <message>
+        <source>Cameras</source>
+        <translation>Appareils</translation>
+    </message>
+    <message>
+        <source>Show the cameras of the reconstruction as lines along their viewing directions (C)</source>
+        <translation>Montrer les appareils photo de la reconstruction par des traits le long de leur axe de visée (C)</translation>
+    </message>
+    <message>
+        <source>The 3D view needs a display with OpenGL (platform: %1).</source>
+        <translation>La vue 3D a besoin d’un affichage avec OpenGL (plate-forme : %1).</translation>
     </message>
 </context>
 <context>

@@ -31,8 +31,11 @@
 #include "models/catalogue_model.h"
 #include "models/paradata_model.h"
 #include "models/thumbnail_model.h"
+#include "recto/mesh/mesh_io.h"
 #include "test_support.h"
 #include "thumbnail_store.h"
+#include "views/mesh_view.h"
+#include "views/mesh_viewer.h"
 #include "views/side_view.h"
 
 using namespace recto;
@@ -73,12 +76,34 @@ class MainWindowTest : public QObject {
   void initTestCase();
   void translationsAreEmbedded();
   void workflow();
+  void meshViewOpensOnEveryPlatform();
 };
 
 void MainWindowTest::initTestCase() {
   QStandardPaths::setTestModeEnabled(true);  // keep QSettings away from the user's
   QApplication::setOrganizationName(QStringLiteral("Recto"));
   QApplication::setApplicationName(QStringLiteral("RectoUiTest"));
+}
+
+void MainWindowTest::meshViewOpensOnEveryPlatform() {
+  // A shown window with the 3D view must not take the workstation down where there is no
+  // OpenGL (Qt 6.4's offscreen platform crashes drawing a QOpenGLWidget): it says so instead.
+  test::TempDir dir;
+  mesh::TriangleMesh m;
+  m.V.resize(3, 3);
+  m.V << 0, 0, 0, 10, 0, 0, 0, 10, 0;
+  m.F.resize(1, 3);
+  m.F << 0, 1, 2;
+  QVERIFY(mesh::writePly(dir / "triangle.ply", m).isOk());
+  ui::MainWindow window;
+  window.resize(900, 600);
+  window.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&window));
+  ui::MeshViewer* viewer = window.openMeshView(QString::fromStdString((dir / "triangle.ply").string()));
+  QVERIFY(viewer != nullptr);
+  QTest::qWait(50);  // let it paint
+  const bool gl = QGuiApplication::platformName() != QLatin1String("offscreen");
+  QCOMPARE(viewer->view()->isVisible(), gl);
 }
 
 void MainWindowTest::translationsAreEmbedded() {

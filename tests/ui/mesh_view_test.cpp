@@ -1,12 +1,14 @@
 // The 3D view really renders (OpenGL under Xvfb): a quality map of a flat sheet shows the
 // colour-map colour of its DPI in the middle and the background around it; shaded and
 // turned views change as they should. Saves a screenshot for review.
+#include <QCheckBox>
 #include <QComboBox>
 #include <QtTest>
 
 #include "main_window.h"
 #include "recto/mesh/mesh_io.h"
 #include "recto/quality/heat_map.h"
+#include "recto/reconstruct/colmap_model.h"
 #include "test_support.h"
 #include "views/mesh_view.h"
 #include "views/mesh_viewer.h"
@@ -17,6 +19,7 @@ class MeshViewTest : public QObject {
   Q_OBJECT
  private slots:
   void rendersAFieldOnAFlatSheet();
+  void showsTheCamerasOfItsReconstruction();
 };
 
 namespace {
@@ -85,6 +88,48 @@ void MeshViewTest::rendersAFieldOnAFlatSheet() {
   viewer->colouring()->setCurrentText(QStringLiteral("anisotropy"));
   QCOMPARE(view->mode(), ui::MeshView::Mode::Field);
   window.grab().save(QStringLiteral(RECTO_SCREENSHOT_DIR "/mesh-view-window.png"));
+}
+
+void MeshViewTest::showsTheCamerasOfItsReconstruction() {
+  // A reconstruction run's layout: RUN/mesh/sheet.ply beside RUN/sparse/ (same frame).
+  test::TempDir dir;
+  const auto run = dir / "reconstruction-1";
+  std::filesystem::create_directories(run / "mesh");
+  QVERIFY(mesh::writePly(run / "mesh" / "sheet.ply", sheet(4, 300.0)).isOk());
+  reconstruct::SparseModel model;
+  for (int i = 0; i < 3; ++i) {
+    reconstruct::Camera c;
+    c.imageName = "IMG_" + std::to_string(i) + ".jpg";
+    c.imageId = i + 1;
+    c.intrinsics.id = i + 1;
+    c.intrinsics.width = 1600;
+    c.intrinsics.height = 1200;
+    c.intrinsics.params = {1500.0, 800.0, 600.0, 0.0};
+    c.translation = Eigen::Vector3d(-100.0 * i, 0.0, 600.0);  // looking down +z from 600 mm
+    model.cameras.push_back(c);
+  }
+  QVERIFY(reconstruct::writeColmapModelText(run / "sparse", model).isOk());
+
+  ui::MeshViewer viewer;
+  QVERIFY(viewer.load(run / "mesh" / "sheet.ply").isOk());
+  QCOMPARE(int(viewer.cameraPoses().size()), 3);
+  for (int i = 0; i < 3; ++i) {
+    const QVector3D centre = viewer.cameraPoses()[std::size_t(i)].first;
+    const Eigen::Vector3d truth = model.cameras[std::size_t(i)].centre();
+    QVERIFY(std::abs(centre.x() - truth.x()) < 1e-3 && std::abs(centre.z() - truth.z()) < 1e-3);
+  }
+  QVERIFY(viewer.cameras()->isEnabled());
+  QCOMPARE(viewer.view()->cameraCount(), 0);  // hidden until asked for
+  viewer.cameras()->setChecked(true);
+  QCOMPARE(viewer.view()->cameraCount(), 3);
+  viewer.cameras()->setChecked(false);
+  QCOMPARE(viewer.view()->cameraCount(), 0);
+
+  // A mesh outside a run has no cameras to show.
+  QVERIFY(mesh::writePly(dir / "loose.ply", sheet(4, 300.0)).isOk());
+  QVERIFY(viewer.load(dir / "loose.ply").isOk());
+  QVERIFY(viewer.cameraPoses().empty());
+  QVERIFY(!viewer.cameras()->isEnabled());
 }
 
 QTEST_MAIN(MeshViewTest)

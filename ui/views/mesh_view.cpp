@@ -137,6 +137,8 @@ void MeshView::setCameras(const std::vector<std::pair<QVector3D, QVector3D>>& ce
   update();
 }
 
+int MeshView::cameraCount() const { return int(cameraLines_.size() / (2 * kFloatsPerCorner)); }
+
 void MeshView::setMode(Mode mode) {
   if (mode == Mode::Textured && texture_.isNull()) return;
   mode_ = mode;

@@ -35,6 +35,8 @@ class MeshView : public QOpenGLWidget, protected QOpenGLExtraFunctions {
   void setField(const Eigen::VectorXd& values, double minimum, double maximum);
   /// Camera centres and viewing directions to draw as short lines (model units).
   void setCameras(const std::vector<std::pair<QVector3D, QVector3D>>& centresAndDirections);
+  /// How many cameras are drawn.
+  [[nodiscard]] int cameraCount() const;
   void setMode(Mode mode);
   [[nodiscard]] Mode mode() const { return mode_; }
   /// Frames the whole mesh, seen from the side its normals face.

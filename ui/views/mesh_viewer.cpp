@@ -1,9 +1,12 @@
 #include "views/mesh_viewer.h"
 
+#include <QCheckBox>
 #include <QComboBox>
+#include <QGuiApplication>
 #include <QHBoxLayout>
 #include <QImage>
 #include <QLabel>
+#include <QShortcut>
 #include <QVBoxLayout>
 
 #include <cmath>
@@ -11,6 +14,7 @@
 
 #include "qt_text.h"
 #include "recto/mesh/mesh_io.h"
+#include "recto/reconstruct/colmap_model.h"
 #include "views/mesh_view.h"
 
 namespace recto::ui {
@@ -18,20 +22,74 @@ namespace {
 
 constexpr int kShaded = 0, kTexture = 1;
 
+// Qt 6.4 crashes drawing any window that holds a QOpenGLWidget on these platforms (a null swap
+// chain in rhiFlush): there the view keeps its data for the controls but lives outside the
+// window, never shown.
+bool canShowOpenGl() {
+  const QString platform = QGuiApplication::platformName();
+  return platform != QLatin1String("offscreen") && platform != QLatin1String("minimal");
+}
+
 }  // namespace
 
 MeshViewer::MeshViewer(QWidget* parent)
-    : QWidget(parent), view_(new MeshView(this)), colouring_(new QComboBox(this)), legend_(new QLabel(this)) {
+    : QWidget(parent),
+      view_(new MeshView(canShowOpenGl() ? this : nullptr)),
+      colouring_(new QComboBox(this)),
+      legend_(new QLabel(this)),
+      cameras_(new QCheckBox(tr("Cameras"), this)) {
+  // C toggles the cameras of the viewer that has the focus (several may be open at once).
+  auto* toggle = new QShortcut(QKeySequence(Qt::Key_C), this, nullptr, nullptr, Qt::WidgetWithChildrenShortcut);
+  connect(toggle, &QShortcut::activated, cameras_, [this] {
+    if (cameras_->isEnabled()) cameras_->toggle();
+  });
+  cameras_->setToolTip(tr("Show the cameras of the reconstruction as lines along their viewing directions (C)"));
+  cameras_->setEnabled(false);
   auto* bar = new QHBoxLayout;
   bar->addWidget(new QLabel(tr("Colour by:"), this));
   bar->addWidget(colouring_);
+  bar->addWidget(cameras_);
   bar->addWidget(legend_, 1);
   bar->addWidget(new QLabel(tr("Drag to turn, right-drag to pan, wheel to zoom, R to reset"), this));
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(4, 4, 4, 4);
   layout->addLayout(bar);
-  layout->addWidget(view_, 1);
+  if (canShowOpenGl()) {
+    layout->addWidget(view_, 1);
+  } else {
+    layout->addWidget(
+        new QLabel(tr("The 3D view needs a display with OpenGL (platform: %1).").arg(QGuiApplication::platformName()), this),
+        1);
+  }
   connect(colouring_, &QComboBox::currentIndexChanged, this, &MeshViewer::applyColouring);
+  connect(cameras_, &QCheckBox::toggled, this, [this](bool shown) {
+    view_->setCameras(shown ? cameraPoses_ : std::vector<std::pair<QVector3D, QVector3D>>{});
+  });
+}
+
+MeshViewer::~MeshViewer() {
+  if (view_->parent() == nullptr) delete view_;
+}
+
+void MeshViewer::loadCameras(const std::filesystem::path& meshPath) {
+  // A run folder's layout (reconstruction_pipeline.h): RUN/texture/folio.obj, RUN/mesh/*.ply
+  // and RUN/quality-*/quality.ply all sit one level below RUN/sparse/, in its frame.
+  cameraPoses_.clear();
+  const std::filesystem::path sparse = meshPath.parent_path().parent_path() / "sparse";
+  std::error_code ec;
+  if (std::filesystem::exists(sparse / "images.txt", ec) || std::filesystem::exists(sparse / "images.bin", ec)) {
+    if (auto model = reconstruct::readColmapModel(sparse)) {
+      for (const auto& c : model->cameras) {
+        const Eigen::Vector3d p = c.centre(), d = c.viewDirection();
+        cameraPoses_.emplace_back(QVector3D(float(p.x()), float(p.y()), float(p.z())),
+                                  QVector3D(float(d.x()), float(d.y()), float(d.z())));
+      }
+    }
+  }
+  const QSignalBlocker block(cameras_);
+  cameras_->setEnabled(!cameraPoses_.empty());
+  cameras_->setChecked(false);
+  view_->setCameras({});
 }
 
 std::pair<double, double> MeshViewer::fieldScale(const std::string& name, const Eigen::VectorXd& values) {
@@ -58,6 +116,7 @@ Status MeshViewer::load(const std::filesystem::path& path) {
     texture = QImage(qs(path.parent_path() / mesh_.texture));
   }
   view_->setMesh(mesh_, texture);
+  loadCameras(path);
   const QSignalBlocker block(colouring_);
   colouring_->clear();
   colouring_->addItem(tr("Shaded"));
