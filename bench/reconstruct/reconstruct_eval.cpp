@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <string>
 #include <vector>
 
 #include "dense_truth.h"
@@ -44,24 +45,55 @@ int main(int argc, char** argv) {
   std::map<std::string, Eigen::Vector3d> trueCentres;
   for (const auto& c : truth->cameras) trueCentres[c.imageName] = c.centre();
   std::vector<Eigen::Vector3d> from, to;
+  std::vector<std::string> names;
   for (const auto& c : ours->cameras) {
     if (auto it = trueCentres.find(c.imageName); it != trueCentres.end()) {
       from.push_back(c.centre());
       to.push_back(it->second);
+      names.push_back(c.imageName);
     }
   }
-  Eigen::Matrix3Xd A(3, Eigen::Index(from.size())), B(3, Eigen::Index(to.size()));
-  for (std::size_t i = 0; i < from.size(); ++i) {
-    A.col(Eigen::Index(i)) = from[i];
-    B.col(Eigen::Index(i)) = to[i];
+  // Umeyama on the camera centres, then again without the cameras whose residual exceeds five
+  // times the median (a photograph COLMAP registered wrongly would otherwise skew the scale
+  // and the frame of every figure below; they are listed).
+  const auto fit = [&](const std::vector<char>& use) {
+    const auto n = Eigen::Index(std::count(use.begin(), use.end(), char(1)));
+    Eigen::Matrix3Xd A(3, n), B(3, n);
+    for (std::size_t i = 0, k = 0; i < from.size(); ++i) {
+      if (!use[i]) continue;
+      A.col(Eigen::Index(k)) = from[i];
+      B.col(Eigen::Index(k++)) = to[i];
+    }
+    return Eigen::Matrix4d(Eigen::umeyama(A, B, true));
+  };
+  std::vector<char> use(from.size(), 1);
+  Eigen::Matrix4d T = fit(use);
+  {
+    std::vector<double> residual;
+    for (std::size_t i = 0; i < from.size(); ++i) {
+      residual.push_back(((T.block<3, 3>(0, 0) * from[i] + T.block<3, 1>(0, 3)) - to[i]).norm());
+    }
+    const double limit = 5.0 * reconstruct::test::quantile(residual, 0.5);
+    int dropped = 0;
+    for (std::size_t i = 0; i < from.size(); ++i) {
+      if (residual[i] > limit && from.size() - std::size_t(dropped) > 4) {
+        use[i] = 0;
+        ++dropped;
+        std::printf("camera %s is %.1f mm from its true place after the alignment: left out of it\n",
+                    names[i].c_str(), residual[i]);
+      }
+    }
+    if (dropped > 0) T = fit(use);
   }
-  const Eigen::Matrix4d T = Eigen::umeyama(A, B, true);
   const double scale = T.block<3, 3>(0, 0).determinant() > 0 ? std::cbrt(T.block<3, 3>(0, 0).determinant()) : 0.0;
   double cameraRms = 0;
+  int used = 0;
   for (std::size_t i = 0; i < from.size(); ++i) {
+    if (!use[i]) continue;
     cameraRms += ((T.block<3, 3>(0, 0) * from[i] + T.block<3, 1>(0, 3)) - to[i]).squaredNorm();
+    ++used;
   }
-  cameraRms = std::sqrt(cameraRms / double(from.size()));
+  cameraRms = std::sqrt(cameraRms / double(std::max(used, 1)));
 
   Eigen::MatrixX3d V = sheet->V;
   for (Eigen::Index v = 0; v < V.rows(); ++v) {
@@ -118,7 +150,8 @@ int main(int argc, char** argv) {
     area += areas(v);
     if (toOurs.distance(trueSheet->V.row(v).transpose()) <= 1.0) within += areas(v);
   }
-  std::printf("cameras matched %zu, camera centre RMS after alignment %.3f mm\n", from.size(), cameraRms);
+  std::printf("cameras matched %zu, aligned on %d, camera centre RMS after alignment %.3f mm\n", from.size(), used,
+              cameraRms);
   std::printf("metric scale error %.2f %% (alignment scale %.5f)\n", (1.0 / scale - 1.0) * 100.0, scale);
   std::printf("sheet: %lld vertices, RMS distance to the true sheet %.3f mm, median %.3f mm, 95th %.3f mm\n",
               static_cast<long long>(V.rows()), std::sqrt(sq / double(d.size())), reconstruct::test::quantile(d, 0.5),
