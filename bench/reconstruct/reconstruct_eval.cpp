@@ -102,12 +102,15 @@ int main(int argc, char** argv) {
   const reconstruct::test::MeshDistance toTruth(trueSheet->V, trueSheet->F, 10.0);
   // Refine the camera alignment by rigid ICP of the sheet onto the true sheet (the cameras are
   // far from the sheet, so a small rotation error of their fit shifts the sheet by millimetres).
+  // Pairs up to 9.5 mm apart at first (the camera fit can leave the sheet that far off: a
+  // tenth of a degree about cameras a metre away), then only those within 5 mm.
   for (int iteration = 0; iteration < 30; ++iteration) {
+    const double accept = iteration < 10 ? 9.5 : 5.0;
     std::vector<Eigen::Vector3d> p, q;
     for (Eigen::Index v = 0; v < V.rows(); ++v) {
       int face = -1;
       const double dist = toTruth.distance(V.row(v).transpose(), &face);
-      if (face < 0 || !(dist < 5.0)) continue;
+      if (face < 0 || !(dist < accept)) continue;
       p.push_back(V.row(v).transpose());
       q.push_back(reconstruct::test::closestOnTriangle(V.row(v).transpose(), trueSheet->V.row(trueSheet->F(face, 0)),
                                                        trueSheet->V.row(trueSheet->F(face, 1)),

@@ -132,6 +132,9 @@ Status SurfaceMeshOptions::Check() const {
     return Error{ErrorCode::BadInput, "SurfaceMeshOptions.depth must be 0 (automatic) or in [4, 14]"};
   }
   if (!(voxelSpacings > 0)) return Error{ErrorCode::BadInput, "SurfaceMeshOptions.voxelSpacings must be positive"};
+  if (maxAutomaticDepth < 6 || maxAutomaticDepth > 14) {
+    return Error{ErrorCode::BadInput, "SurfaceMeshOptions.maxAutomaticDepth must be in [6, 14]"};
+  }
   if (!(pointWeight >= 0)) return Error{ErrorCode::BadInput, "SurfaceMeshOptions.pointWeight must not be negative"};
   if (threads < 0) return Error{ErrorCode::BadInput, "SurfaceMeshOptions.threads must not be negative"};
   return trim.Check();
@@ -231,7 +234,7 @@ Result<SurfaceMeshResult> meshPointCloud(const mesh::TriangleMesh& cloud, const 
   if (depth == 0) {
     // PoissonRecon's cube is the bounding cube enlarged by 1.1.
     depth = int(std::ceil(std::log2(1.1 * extent / (options.voxelSpacings * spacing))));
-    depth = std::clamp(depth, 6, 12);
+    depth = std::clamp(depth, 6, options.maxAutomaticDepth);
   }
   std::error_code ec;
   fs::create_directories(workFolder / "log", ec);

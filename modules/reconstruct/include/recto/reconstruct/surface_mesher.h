@@ -39,8 +39,13 @@ struct SurfaceMeshOptions {
   /// The colmap executable (default "colmap", looked up in PATH).
   std::string colmapExecutable = "colmap";
   /// Octree depth (default 0: chosen so that a voxel is about `voxelSpacings` point spacings
-  /// over the cloud's extent, clamped to 6–12).
+  /// over the cloud's extent, clamped to 6–maxAutomaticDepth).
   int depth = 0;
+  /// Deepest automatic octree (default 10). On the default synthetic folio (400k points over
+  /// the sheet, table and checker) depth 11 took 8 minutes of the 2-core budget and depth 10
+  /// about 2, with voxels of 0.6 mm, three times finer than the edges of the 50k-triangle
+  /// sheet the clean-up remeshes to.
+  int maxAutomaticDepth = 10;
   /// Voxel size in point spacings for the automatic depth (default 1.5).
   double voxelSpacings = 1.5;
   /// Screening weight: how strongly the surface is pulled through the points (default 1).
