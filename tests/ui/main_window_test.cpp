@@ -33,35 +33,18 @@
 #include "models/thumbnail_model.h"
 #include "recto/mesh/mesh_io.h"
 #include "test_support.h"
+#include "ui_test_support.h"
 #include "thumbnail_store.h"
 #include "views/mesh_view.h"
 #include "views/mesh_viewer.h"
 #include "views/side_view.h"
 
 using namespace recto;
+using recto::test::closeMessageBoxes;
+using recto::test::waitUntil;
 using recto::ui::CatalogueModel;
 
 namespace {
-
-/// Waits (in the event loop, through QSignalSpy::wait) for `signal` until `done()` holds.
-template <typename Object, typename Signal, typename Done>
-bool waitUntil(const Object* sender, Signal signal, Done done, int timeoutMs = 60000) {
-  QSignalSpy spy(sender, signal);
-  QElapsedTimer clock;
-  clock.start();
-  while (!done()) {
-    const int left = timeoutMs - int(clock.elapsed());
-    if (left <= 0) return false;
-    spy.wait(left);
-  }
-  return true;
-}
-
-void closeMessageBoxes() {
-  for (QWidget* widget : QApplication::topLevelWidgets()) {
-    if (auto* box = qobject_cast<QMessageBox*>(widget); box && box->isVisible()) box->close();
-  }
-}
 
 QString screenshotPath() {
   const QByteArray env = qgetenv("RECTO_SCREENSHOT");

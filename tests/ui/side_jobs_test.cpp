@@ -49,36 +49,20 @@
 #include "report_pdf.h"
 #include "side_jobs_controller.h"
 #include "test_support.h"
+#include "ui_test_support.h"
 #include "views/image_view.h"
 #include "views/mesh_viewer.h"
 #include "views/quality_view.h"
 
 using namespace recto;
+using recto::test::closeMessageBoxes;
+using recto::test::waitUntil;
 namespace fs = std::filesystem;
 
 namespace {
 
 /// Factor on the cameras' pixel count per axis (see the file comment).
 constexpr double kPixelScale = 30.0;
-
-template <typename Object, typename Signal, typename Done>
-bool waitUntil(const Object* sender, Signal signal, Done done, int timeoutMs = 60000) {
-  QSignalSpy spy(sender, signal);
-  QElapsedTimer clock;
-  clock.start();
-  while (!done()) {
-    const int left = timeoutMs - int(clock.elapsed());
-    if (left <= 0) return false;
-    spy.wait(left);
-  }
-  return true;
-}
-
-void closeMessageBoxes() {
-  for (QWidget* widget : QApplication::topLevelWidgets()) {
-    if (auto* box = qobject_cast<QMessageBox*>(widget); box && box->isVisible()) box->close();
-  }
-}
 
 nlohmann::json readJson(const fs::path& path) {
   std::ifstream in(path);
