@@ -152,28 +152,24 @@ bool samePins(const FlatConstraints& a, const FlatConstraints& b) {
   return true;
 }
 
-// Same rows of C on both axes.
-bool sameStructure(const FlatConstraints& a, const FlatConstraints& b) {
-  return samePins(a, b) && sameSets(a.sameU, b.sameU) && sameSets(a.sameV, b.sameV);
-}
 
 }  // namespace
 
 Status FlatSystem::setConstraints(const FlatConstraints& constraints) {
   RECTO_CHECK(nv_ > 0, "FlatSystem::setConstraints before setMesh");
-  structureReused_ = false;
-  if (hasStructure_ && sameStructure(structure_, constraints)) {
-    // Only values changed: the elimination, the reduced matrices and their factorizations stand.
-    if (auto s = setValues(constraints, {}); !s) return s;
-    structureReused_ = true;
-    return {};
-  }
   // An axis whose rows did not change keeps its elimination and factorization: an added text
-  // line (same v) leaves the u axis as it was, an added margin (same u) the v axis.
+  // line (same v) leaves the u axis as it was, an added margin (same u) the v axis; when both
+  // stand, only values changed.
   std::array<bool, 2> keep{false, false};
   if (hasStructure_ && samePins(structure_, constraints)) {
     keep[0] = sameSets(structure_.sameU, constraints.sameU);
     keep[1] = sameSets(structure_.sameV, constraints.sameV);
+  }
+  structureReused_ = false;
+  if (keep[0] && keep[1]) {
+    if (auto s = setValues(constraints, {}); !s) return s;
+    structureReused_ = true;
+    return {};
   }
   hasStructure_ = false;
   gaugeVertex_ = constraints.pinned.empty() ? F_(0, 0) : -1;

@@ -24,12 +24,20 @@ Status ReconstructionOptions::Check() const {
   return {};
 }
 
-fs::path stagingFolderFor(const fs::path& outFolder) {
+namespace {
+
+// parent / (prefix + name + suffix) for outFolder = parent / name, with or without a trailing slash.
+fs::path besideOutFolder(const fs::path& outFolder, const std::string& prefix, const std::string& suffix) {
   const fs::path out = outFolder.lexically_normal();
   const fs::path name = out.has_filename() ? out.filename() : out.parent_path().filename();
   const fs::path parent = out.has_filename() ? out.parent_path() : out.parent_path().parent_path();
-  return parent / ("." + name.string() + ".partial");
+  return parent / (prefix + name.string() + suffix);
 }
+
+}  // namespace
+
+fs::path stagingFolderFor(const fs::path& outFolder) { return besideOutFolder(outFolder, ".", ".partial"); }
+fs::path failedFolderFor(const fs::path& outFolder) { return besideOutFolder(outFolder, "", ".failed"); }
 
 std::string ReconstructionReport::json() const {
   nlohmann::json steps = nlohmann::json::object();
@@ -293,13 +301,6 @@ std::string keepLogsOfFailedRun(const fs::path& staging, const fs::path& failed,
 }
 
 }  // namespace
-
-fs::path failedFolderFor(const fs::path& outFolder) {
-  const fs::path out = outFolder.lexically_normal();
-  const fs::path name = out.has_filename() ? out.filename() : out.parent_path().filename();
-  const fs::path parent = out.has_filename() ? out.parent_path() : out.parent_path().parent_path();
-  return parent / (name.string() + ".failed");
-}
 
 Result<ReconstructionReport> reconstructSide(const fs::path& imageFolder, const fs::path& outFolder,
                                              const ReconstructionOptions& options, const JobContext& context) {
