@@ -1,7 +1,8 @@
 // bench_restore_eval: issue 7's metric table for one synthetic folio. Restores truth/folio.obj
 // with automatic constraints (and, for reference, with constraints derived from the truth), runs
 // the global LSCM of the same mesh, and measures all three against truth/mesh.ply's flat_x/flat_y
-// and page.json (restore_metrics.h). Usage: bench_restore_eval FOLIO_DIR [--out DIR]
+// and page.json (restore_metrics.h). Two reference rows show what the Jacobian model can reach
+// at best. Usage: bench_restore_eval FOLIO_DIR
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -14,6 +15,10 @@
 #include "recto/restore/flat_raster.h"
 #include "recto/restore/restoration.h"
 #include "recto/restore/restore_metrics.h"
+#include <Eigen/LU>
+
+#include "recto/param/injective.h"
+#include "recto/param/triangle_frames.h"
 
 namespace fs = std::filesystem;
 using namespace recto;
@@ -83,7 +88,36 @@ int main(int argc, char** argv) {
     auto metrics = restore::measureRestoration(mesh->F, solved->uv, *truth);
     if (!metrics) return fail("metrics", metrics.error());
     row(source.name, *metrics, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    std::printf("|   (%zu lines, %zu scale samples) |\n", set->lines.size(), set->scales.size());
+    std::printf("|   (%zu lines, %zu verticals, %zu scale samples) |\n", set->lines.size(), set->verticals.size(), set->scales.size());
+  }
+  // The model's reach, without any constraint: the inversion of the true Jacobians (a check
+  // of the inversion: ~0), and of the true field seen through the model R(γ) diag(α, β) of
+  // jacobian_field.h, which has no shear (the best any estimate of α, β, γ can do).
+  {
+    auto filled = restore::fillHoles(mesh->V, mesh->F);
+    if (!filled) return fail("holes", filled.error());
+    const auto frames = param::triangleFrames(mesh->V, *filled);
+    Eigen::MatrixX2d up = truth->flat;  // v up, as the solvers map
+    up.col(1) = -up.col(1);
+    const auto exact = param::mapJacobians(frames, *filled, up);
+    std::vector<Eigen::Matrix2d> model(exact.size());
+    for (std::size_t t = 0; t < exact.size(); ++t) {
+      const Eigen::Matrix2d D = exact[t].inverse();  // surface per page
+      const double alpha = D.col(0).norm(), beta = D.col(1).norm();
+      const Eigen::Vector2d d = D.col(0) / alpha;
+      Eigen::Matrix2d J;
+      J << alpha * d, beta * Eigen::Vector2d(-d.y(), d.x());
+      model[t] = J.inverse();
+    }
+    for (const bool full : {true, false}) {
+      t0 = std::chrono::steady_clock::now();
+      auto solved = param::injectiveInversion(mesh->V, *filled, full ? exact : model, {});
+      if (!solved) return fail("inversion", solved.error());
+      auto metrics = restore::measureRestoration(mesh->F, solved->uv, *truth);
+      if (!metrics) return fail("metrics", metrics.error());
+      row(full ? "true Jacobians" : "true α, β, γ (model)", *metrics,
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    }
   }
   return 0;
 }

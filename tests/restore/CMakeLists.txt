@@ -1,4 +1,5 @@
 recto_add_test(restore_constraint_io_test SOURCES constraint_io_test.cpp DEPS recto::restore LABELS restore)
+recto_add_test(restore_margins_test SOURCES margins_test.cpp DEPS recto::restore LABELS restore)
 recto_add_test(restore_colour_normalise_test SOURCES colour_normalise_test.cpp DEPS recto::restore LABELS restore)
 if(TARGET recto_synth)
   recto_add_test(restore_restoration_test SOURCES restoration_test.cpp DEPS recto::restore recto::synth LABELS restore)

@@ -14,6 +14,7 @@
 #include <memory>
 
 #include "recto/restore/auto_constraints.h"
+#include "recto/restore/restore_metrics.h"
 #include "recto/synth/damage.h"
 #include "recto/synth/page.h"
 #include "recto/synth/sheet_mesh.h"
@@ -29,7 +30,8 @@ struct Folio {
   TextureImage texture;
   Eigen::MatrixX2d flat;  // true page position per vertex, mm
   std::vector<std::vector<Eigen::Vector2d>> baselines;
-  double xHeightMm = 0;
+  double xHeightMm = 0;     // the font's x-height (line layout)
+  double inkXHeightMm = 0;  // median ink box height of the x-height letters: what a letter measures
   double pageWidthMm = 0, pageHeightMm = 0;
 };
 
@@ -64,6 +66,13 @@ std::unique_ptr<Folio> makeFolio(synth::Preset preset, std::uint64_t seed) {
   m.TC.col(1) = (1.0 - folio->flat.col(1).array() / page->heightMm).matrix();
   m.FTC = m.F;
   m.texture = "page.png";
+  std::vector<double> inkHeights;
+  for (const auto& g : page->glyphs) {
+    if (isXHeightLetter(g.character)) inkHeights.push_back(g.maxMm.y() - g.minMm.y());
+  }
+  RECTO_CHECK(!inkHeights.empty(), "a page without x-height letters");
+  std::nth_element(inkHeights.begin(), inkHeights.begin() + std::ptrdiff_t(inkHeights.size() / 2), inkHeights.end());
+  folio->inkXHeightMm = inkHeights[inkHeights.size() / 2];
   for (const auto& l : page->lines) {
     folio->baselines.push_back(l.baselineMm);
     if (l.kind == synth::LineKind::Text) folio->xHeightMm = l.xHeightMm;
@@ -181,7 +190,8 @@ void checkLines(synth::Preset preset) {
     auto xs = covered[i];
     std::sort(xs.begin(), xs.end());
     double cover = 0;
-    const double spacing = 2.0 * 1.5;  // a gap wider than this between points is not covered
+    // A gap wider than 1.5 point spacings between a line's points is not covered.
+    const double spacing = 1.5 * AutoConstraintOptions{}.pointSpacingMm;
     for (std::size_t k = 0; k + 1 < xs.size(); ++k) cover += std::min(xs[k + 1] - xs[k], spacing);
     if (cover >= 0.7 * length) ++found;
   }
@@ -203,12 +213,23 @@ void checkLetters(synth::Preset preset) {
     pageXh.push_back(s.xHeightMm / J.col(1).norm());
   }
   ASSERT_GE(along.size(), 50u);
+  // The anisotropy the letters measure (relative to the template: compared about the
+  // medians) follows the true one letter by letter; matches on other letters at their own
+  // widths would leave an RMS of 0.27.
+  std::vector<double> ratioError;
+  for (std::size_t i = 0; i < along.size(); ++i) ratioError.push_back(std::log(along[i] / across[i]) - std::log(trueAlong[i] / trueAcross[i]));
+  std::vector<double> byValue = ratioError;
+  std::nth_element(byValue.begin(), byValue.begin() + std::ptrdiff_t(byValue.size() / 2), byValue.end());
+  double ratioSq = 0;
+  for (double e : ratioError) ratioSq += std::pow(e - byValue[byValue.size() / 2], 2);
+  const double ratioRms = std::sqrt(ratioSq / double(ratioError.size()));
+  ::testing::Test::RecordProperty("anisotropy_rms", std::to_string(ratioRms));
+  EXPECT_LT(ratioRms, 0.1);
   std::vector<double> sorted = pageXh;
   std::nth_element(sorted.begin(), sorted.begin() + std::ptrdiff_t(sorted.size() / 2), sorted.end());
   const double medianXh = sorted[sorted.size() / 2];
-  // The template's box is the ink box of its letter, a little taller than the typographic
-  // x-height; 10 % holds both.
-  EXPECT_NEAR(medianXh, folio.xHeightMm, 0.1 * folio.xHeightMm);
+  // The template's box is the ink box of its letter (the font's x-height is a quarter more).
+  EXPECT_NEAR(medianXh, folio.inkXHeightMm, 0.05 * folio.inkXHeightMm);
   const double rAlong = pearson(along, trueAlong), rAcross = pearson(across, trueAcross);
   ::testing::Test::RecordProperty("r_along", std::to_string(rAlong));
   ::testing::Test::RecordProperty("r_across", std::to_string(rAcross));
@@ -230,6 +251,32 @@ TEST(AutoConstraints, ShrunkLinesLieOnTrueBaselines) { checkLines(synth::Preset:
 TEST(AutoConstraints, CrumpledLinesLieOnTrueBaselines) { checkLines(synth::Preset::Crumpled); }
 TEST(AutoConstraints, ShrunkLettersGiveTrueXHeightAndStretch) { checkLetters(synth::Preset::Shrunk); }
 TEST(AutoConstraints, CrumpledLettersGiveTrueXHeightAndStretch) { checkLetters(synth::Preset::Crumpled); }
+
+// Every detected margin is a vertical on the true page: its points, the first or last ink of
+// their lines, share the true page x (a letter's side bearing apart), and there is at least
+// the text block's left edge.
+void checkMargins(synth::Preset preset) {
+  const Detected& d = detected(preset);
+  const Folio& folio = *d.folio;
+  const auto& verticals = d.details.constraints.verticals;
+  ASSERT_GE(verticals.size(), 1u);
+  std::size_t longest = 0;
+  for (const Vertical& v : verticals) {
+    double lo = 1e9, hi = -1e9;
+    for (const auto& p : v.points) {
+      const double x = truePage(folio, p).x();
+      lo = std::min(lo, x);
+      hi = std::max(hi, x);
+    }
+    EXPECT_LT(hi - lo, 0.3 * folio.xHeightMm) << v.id << ": its " << v.points.size() << " points spread over " << hi - lo
+                                             << " mm of the true page";
+    longest = std::max(longest, v.points.size());
+  }
+  EXPECT_GE(longest, std::size_t(0.5 * double(folio.baselines.size()))) << "no margin runs along half of the lines";
+}
+
+TEST(AutoConstraints, ShrunkMarginsAreTrueVerticals) { checkMargins(synth::Preset::Shrunk); }
+TEST(AutoConstraints, CrumpledMarginsAreTrueVerticals) { checkMargins(synth::Preset::Crumpled); }
 
 TEST(AutoConstraints, SemiAutomaticTraceFollowsItsLine) {
   const Detected& d = detected(synth::Preset::Crumpled);

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "image_ops.h"
+#include "recto/restore/restoration.h"
 
 namespace recto::restore {
 
@@ -12,6 +13,7 @@ Status AutoConstraintOptions::Check() const {
   if (auto s = textImage.Check(); !s) return s;
   if (auto s = tracer.Check(); !s) return s;
   if (auto s = letters.Check(); !s) return s;
+  if (auto s = margins.Check(); !s) return s;
   if (!(pointSpacingMm > 0) || !(pitchSpacingMm > 0)) return Error{ErrorCode::BadInput, "sample spacings must be positive"};
   return {};
 }
@@ -27,6 +29,33 @@ double rowAt(const TracedBaseline& line, double x) {
   const auto a = *(it - 1), b = *it;
   const double t = b.x() > a.x() ? (x - a.x()) / (b.x() - a.x()) : 0.0;
   return a.y() + t * (b.y() - a.y());
+}
+
+// Finds the lines' ink ends, restores once with what `out` holds so far and adds the ends that
+// line up there as verticals. A first restoration that fails adds none (the caller's solve
+// reports why); only a stop is an error.
+Status addMargins(const mesh::TriangleMesh& mesh, const MarginOptions& options, AutoConstraintDetails& out,
+                  const JobContext& context) {
+  LineEndPoints starts, ends;
+  for (const TracedBaseline& line : out.baselines) {
+    const LineInkEnds e = lineInkEnds(out.image.grey, line, out.scale, options);
+    out.lineEnds.push_back(e);
+    starts.push_back(e.start ? out.image.surfacePoint(mesh.F, *e.start) : std::nullopt);
+    ends.push_back(e.end ? out.image.surfacePoint(mesh.F, *e.end) : std::nullopt);
+  }
+  if (out.constraints.lines.empty()) return {};
+  auto restorer = Restorer::create(mesh.V, mesh.F);
+  if (!restorer || !restorer->setConstraints(out.constraints)) return {};
+  auto first = restorer->solve(context);
+  if (!first) return first.error().code == ErrorCode::Cancelled ? Status(first.error()) : Status{};
+  const double xh = first->report.restoredXHeightMm;
+  if (!(xh > 0)) return {};
+  for (const auto& [side, name] : {std::pair{&starts, "auto-margin-start"}, std::pair{&ends, "auto-margin-end"}}) {
+    auto margins = chainAlignedEnds(*side, mesh.F, first->uv, xh, name, options);
+    if (!margins) return margins.error();
+    for (auto& v : *margins) out.constraints.verticals.push_back(std::move(v));
+  }
+  return {};
 }
 
 }  // namespace
@@ -149,6 +178,10 @@ Result<AutoConstraintDetails> detectConstraintsDetailed(const mesh::TriangleMesh
       s.weight = 1.0;
       set.scales.push_back(s);
     }
+  }
+  if (options.findMargins) {
+    context.progress(0.95, "margins");
+    if (auto s = addMargins(mesh, options.margins, out, context); !s) return s.error();
   }
   context.progress(1.0, "constraints");
   return out;

@@ -4,6 +4,7 @@
 #include <Eigen/LU>
 
 #include <algorithm>
+#include <limits>
 #include <cmath>
 #include <map>
 #include <optional>
@@ -234,38 +235,60 @@ Status JacobianFieldSolver::scales(const ConstraintSet& set, JacobianField& fiel
   } else if (!pitchAcross.empty() && !letterAcross.empty()) {
     k = median(pitchAcross) / median(letterAcross);
   }
-  // Weighted means of log values per vertex.
-  std::map<int, std::pair<double, double>> betaAcc, ratioAcc;  // vertex → (Σ w·log, Σ w)
+  // Each sample's log β and log(α/β) (NaN where it gives none).
+  struct Sample {
+    int vertex;
+    double weight, logBeta, logRatio;
+  };
+  std::vector<Sample> samples;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
   for (const auto& s : set.scales) {
-    const int v = nearestVertex(s.at);
-    double logBeta = std::numeric_limits<double>::quiet_NaN();
+    Sample x{nearestVertex(s.at), s.weight, nan, nan};
     switch (s.kind) {
       case ScaleSample::Kind::Letter:
         if (std::isfinite(s.xHeightMm) && std::isfinite(h0)) {
-          logBeta = std::log(s.xHeightMm / h0);
+          x.logBeta = std::log(s.xHeightMm / h0);
         } else if (std::isfinite(s.across)) {
-          logBeta = std::log(k * s.across);
+          x.logBeta = std::log(k * s.across);
         }
-        if (std::isfinite(s.along) && std::isfinite(s.across)) {
-          auto& [sum, w] = ratioAcc[v];
-          sum += s.weight * std::log(s.along / s.across);
-          w += s.weight;
-        }
+        if (std::isfinite(s.along) && std::isfinite(s.across)) x.logRatio = std::log(s.along / s.across);
         break;
       case ScaleSample::Kind::LinePitch:
-        logBeta = std::log(s.across);
+        x.logBeta = std::log(s.across);
         break;
-      case ScaleSample::Kind::Ellipse: {
-        auto& [sum, w] = ratioAcc[v];
-        sum += s.weight * std::log(s.along / s.across);
-        w += s.weight;
+      case ScaleSample::Kind::Ellipse:
+        x.logRatio = std::log(s.along / s.across);
         break;
-      }
     }
-    if (std::isfinite(logBeta)) {
-      auto& [sum, w] = betaAcc[v];
-      sum += s.weight * logBeta;
-      w += s.weight;
+    samples.push_back(x);
+  }
+  // A letter's along/across is relative to the template, whose own aspect is not known (it
+  // is the average of letters cut from this sheet, and fitting boxes skews it by up to 15 %):
+  // the letters' ratios are brought to the median of the ellipses' absolute ones where there
+  // are ellipses, else to 1 (the sheet's median anisotropy is the template's).
+  std::vector<double> letterRatios, ellipseRatios;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    if (!std::isfinite(samples[i].logRatio)) continue;
+    (set.scales[i].kind == ScaleSample::Kind::Letter ? letterRatios : ellipseRatios).push_back(samples[i].logRatio);
+  }
+  if (!letterRatios.empty()) {
+    const double shift = (ellipseRatios.empty() ? 0.0 : median(ellipseRatios)) - median(letterRatios);
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      if (set.scales[i].kind == ScaleSample::Kind::Letter) samples[i].logRatio += shift;
+    }
+  }
+  // Weighted means of log values per vertex.
+  std::map<int, std::pair<double, double>> betaAcc, ratioAcc;  // vertex → (Σ w·log, Σ w)
+  for (const Sample& x : samples) {
+    if (std::isfinite(x.logBeta)) {
+      auto& [sum, w] = betaAcc[x.vertex];
+      sum += x.weight * x.logBeta;
+      w += x.weight;
+    }
+    if (std::isfinite(x.logRatio)) {
+      auto& [sum, w] = ratioAcc[x.vertex];
+      sum += x.weight * x.logRatio;
+      w += x.weight;
     }
   }
   const Eigen::Index nv = m.V.rows();

@@ -187,9 +187,13 @@ Result<ConstraintSet> constraintsFromTruth(const Eigen::MatrixX3d& V, const Eige
     s.id = "truth-letter-" + std::to_string(letters[i]);
     s.kind = ScaleSample::Kind::Letter;
     s.at = *sp;
-    s.along = D.col(0).norm();
     s.across = D.col(1).norm();
     s.xHeightMm = truth.xHeightMm * s.across;
+    set.scales.push_back(s);
+    s.id = "truth-anisotropy-" + std::to_string(letters[i]);
+    s.kind = ScaleSample::Kind::Ellipse;
+    s.along = D.col(0).norm();
+    s.xHeightMm = std::numeric_limits<double>::quiet_NaN();
     set.scales.push_back(s);
   }
   return set;

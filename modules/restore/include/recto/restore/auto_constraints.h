@@ -10,6 +10,9 @@
 ///  - LinePitch: across = surface distance between neighbouring baselines divided by the
 ///    sheet's median pitch-to-x-height ratio times the template x-height, so it is in the
 ///    same unit as the Letter across (pitch/x-height is a constant of the book's ruling).
+///  - Vertical: the margins (margins.h), from where the lines' ink begins and ends, chained in
+///    a first restoration with the lines and scales above; the constraints are then those of
+///    the second.
 #include <string>
 #include <vector>
 
@@ -20,6 +23,7 @@
 #include "recto/restore/constraints.h"
 #include "recto/restore/flat_raster.h"
 #include "recto/restore/letter_size.h"
+#include "recto/restore/margins.h"
 #include "recto/restore/text_image.h"
 
 namespace recto::restore {
@@ -31,6 +35,8 @@ struct AutoConstraintOptions {
   LetterSizeOptions letters;         ///< template building and NCC detection
   double pointSpacingMm = 10.0;      ///< spacing of a TextLine's points (LSCM mm ≈ surface mm); denser lines over-constrain the inversion
   double pitchSpacingMm = 8.0;       ///< spacing of LinePitch samples along each line
+  bool findMargins = true;           ///< detect the text block's margins as verticals
+  MarginOptions margins;             ///< ink ends and their chaining
   std::vector<LetterTemplate> templates;  ///< reuse these (the first is used); empty: cut one from the folio
   std::string source;                ///< recorded in a template cut from this folio
   [[nodiscard]] Status Check() const;
@@ -44,6 +50,7 @@ struct AutoConstraintDetails {
   std::vector<TracedBaseline> baselines;  ///< in text-image pixels, as constraints.lines
   LetterTemplate letter;                  ///< the template used
   std::vector<LetterDetection> letters;   ///< as the Letter samples, in order
+  std::vector<LineInkEnds> lineEnds;      ///< per baseline, in text-image pixels (with findMargins)
 };
 
 /// The whole automatic mode with its intermediate results. BadInput when the mesh cannot be

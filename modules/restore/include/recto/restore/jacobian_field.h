@@ -20,7 +20,9 @@
 ///    factor k = median of (xHeightMm / h0) / across over letters that have both, else
 ///    median(LinePitch across) / median(Letter across), else 1;
 ///  - LinePitch: β = across (the book's pitch is in page mm, so this is absolute);
-///  - Letter with `along` and `across`, and Ellipse: α/β = along / across;
+///  - Letter with `along` and `across`, and Ellipse: α/β = along / across; the letters'
+///    ratios (relative to the template's unknown aspect) shifted in log so their median is
+///    the ellipses' median, or 1 without ellipses;
 ///  - no β samples: β = 1; no ratio samples: α = β.
 #include <memory>
 #include <vector>

@@ -41,7 +41,10 @@ Result<LetterTemplate> loadLetterTemplate(const std::filesystem::path& pngPath);
 struct LetterSizeOptions {
   int templateHeight = 32;  ///< template pixels across the box height (plus margins)
   int clusters = 10;        ///< shape clusters (k-means) among x-height glyphs
-  double minNcc = 0.6;      ///< detections below this correlation are dropped
+  /// Detections below this correlation are dropped: at 0.6 the template of an "a" also fits
+  /// n, o, u at their own widths (log along/across off by 0.27 RMS on synthetic folios), at
+  /// 0.9 only the letter itself (0.04–0.07).
+  double minNcc = 0.9;
   double scaleSearch = 0.2; ///< search ±this fraction around the box-based scale, per axis
   [[nodiscard]] Status Check() const;
 };

@@ -73,9 +73,10 @@ struct TruthConstraintOptions {
 
 /// The constraints a perfect detector would produce: every true baseline as a TextLine of
 /// surface points (located in the true flat map; points in holes skipped), and per x-height
-/// letter a Letter sample at its box centre whose along / across are the true local stretch
-/// |D e_x|, |D e_y| of the true deformation D = ∂world/∂page, and xHeightMm = x-height ·
-/// across; nominalXHeightMm = the page's x-height. For tests and benchmarks.
+/// letter a Letter sample at its box centre with across = |D e_y| of the true deformation
+/// D = ∂world/∂page and xHeightMm = x-height · across, and beside it an Ellipse sample with
+/// along / across = |D e_x| / |D e_y| (the absolute anisotropy, which template-relative
+/// letters lack); nominalXHeightMm = the page's x-height. For tests and benchmarks.
 Result<ConstraintSet> constraintsFromTruth(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F,
                                            const SyntheticTruth& truth, const TruthConstraintOptions& options = {});
 
