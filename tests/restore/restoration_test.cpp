@@ -1,9 +1,11 @@
 // The restoration solve against synthetic truth with truth-derived constraints: the issue's
 // numbers, the comparison with LSCM, adversarial constraints and incremental edits.
 #include "recto/restore/restoration.h"
+#include "recto/restore/flat_raster.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <iostream>
 
 #include "recto/mesh/topology.h"
@@ -154,6 +156,43 @@ TEST(Restoration, AddingALineChangesTheMapAndMatchesASolveFromScratch) {
   auto back = editor->solve();
   ASSERT_TRUE(back.isOk());
   EXPECT_LT((back->uv - before->uv).rowwise().norm().maxCoeff(), 0.01);
+}
+
+// The text block's left edge as a margin: the restored page holds its points on one u, and
+// whether a vertical is listed top to bottom or bottom to top changes nothing (its sense is
+// taken from the lines).
+TEST(Restoration, AMarginIsStraightWhicheverWayItIsListed) {
+  const auto folio = makeTruthFolio(synth::Preset::Shrunk, 2, 8000);
+  auto constraints = constraintsFromTruth(folio.sheet.V, folio.sheet.F, folio.truth);
+  ASSERT_TRUE(constraints.isOk());
+  const FlatLocator locator(folio.truth.flat, folio.sheet.F);
+  Vertical margin;
+  margin.id = "left";
+  for (double y = folio.truth.textBlockMm[1]; y <= folio.truth.textBlockMm[3]; y += 10) {
+    if (auto p = locator.locate({folio.truth.textBlockMm[0], y})) margin.points.push_back(*p);
+  }
+  ASSERT_GE(margin.points.size(), 10u);
+  Eigen::MatrixX2d maps[2];
+  for (int reversed = 0; reversed < 2; ++reversed) {
+    ConstraintSet set = *constraints;
+    set.verticals = {margin};
+    if (reversed) std::reverse(set.verticals[0].points.begin(), set.verticals[0].points.end());
+    auto restorer = Restorer::create(folio.sheet.V, folio.sheet.F);
+    ASSERT_TRUE(restorer.isOk());
+    ASSERT_TRUE(restorer->setConstraints(set).isOk());
+    auto restored = restorer->solve();
+    ASSERT_TRUE(restored.isOk()) << restored.error().message;
+    EXPECT_EQ(restored->report.flipped, 0);
+    double lo = 1e9, hi = -1e9;
+    for (const auto& p : margin.points) {
+      const double u = flatPosition(p, folio.sheet.F, restored->uv).x();
+      lo = std::min(lo, u);
+      hi = std::max(hi, u);
+    }
+    EXPECT_LT(hi - lo, 1e-6);
+    maps[reversed] = restored->uv;
+  }
+  EXPECT_LT((maps[0] - maps[1]).cwiseAbs().maxCoeff(), 1e-9);
 }
 
 TEST(Restoration, WithoutLinesOrVerticalsTheTextDirectionIsUndefined) {

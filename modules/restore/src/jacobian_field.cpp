@@ -176,21 +176,32 @@ Result<Eigen::MatrixX2d> JacobianFieldSolver::textDirections(const ConstraintSet
   std::map<int, Eigen::Vector3d> acc;
   for (const auto& l : set.lines) m.addTangents(l.points, false, 1.0, acc);
   if (!set.verticals.empty()) {
-    // A vertical's sense is not known from the writing: orient each by the lines' field when
-    // there are lines (text direction = tangent turned −90°, i.e. top → bottom rotated to the
-    // right), else take the points as listed top to bottom.
-    std::optional<Eigen::MatrixX3d> linesOnly;
-    if (!acc.empty()) {
-      auto r = m.solveDirections(acc, context);
-      if (!r) return r.error();
-      linesOnly = *r;
+    // A vertical's sense is not known from the writing: orient each to agree with the text
+    // lines' tangents nearest its points (text direction = tangent turned −90°, i.e. top →
+    // bottom rotated to the right), else take the points as listed top to bottom. Nearest
+    // tangents, not a lines-only field: that would cost a factorization per edit.
+    std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> lineTangents;  // face centre, tangent
+    for (const auto& [f, d] : acc) {
+      Eigen::Vector3d c = Eigen::Vector3d::Zero();
+      for (int k = 0; k < 3; ++k) c += m.V.row(m.F(f, k)).transpose() / 3.0;
+      lineTangents.emplace_back(c, d);
     }
+    const auto nearestLineTangent = [&](int f) -> Eigen::Vector3d {
+      Eigen::Vector3d c = Eigen::Vector3d::Zero();
+      for (int k = 0; k < 3; ++k) c += m.V.row(m.F(f, k)).transpose() / 3.0;
+      double best = std::numeric_limits<double>::infinity();
+      Eigen::Vector3d t = Eigen::Vector3d::Zero();
+      for (const auto& [p, d] : lineTangents) {
+        if (const double d2 = (p - c).squaredNorm(); d2 < best) best = d2, t = d;
+      }
+      return t;
+    };
     for (const auto& v : set.verticals) {
       std::map<int, Eigen::Vector3d> own;
       m.addTangents(v.points, true, 1.0, own);
       double agreement = 0;
-      if (linesOnly) {
-        for (const auto& [f, d] : own) agreement += linesOnly->row(f).dot(d.transpose());
+      if (!lineTangents.empty()) {
+        for (const auto& [f, d] : own) agreement += nearestLineTangent(f).dot(d);
       }
       const double sign = agreement < 0 ? -1.0 : 1.0;
       for (const auto& [f, d] : own) Impl::accumulate(acc, f, sign * d);
