@@ -121,7 +121,9 @@ int main(int argc, char** argv) {
     warm.push_back(msSince(t));
     warmField.push_back(1000 * r->report.fieldSeconds);
     warmInversion.push_back(1000 * r->report.inversionSeconds);
-    if (!r->report.warmStart) std::printf("  (run fell back to a cold start)\n");
+    // Not warm-started when the new linear solution is already flip-free (taken as is, no
+    // Newton iteration); otherwise a cold start means the warm one failed.
+    if (!r->report.warmStart && r->report.iterations > 0) std::printf("  (run fell back to a cold start)\n");
     last = std::move(*r);
   }
   // Reference: the same final constraint set solved cold on a fresh Restorer.

@@ -1,8 +1,8 @@
 // bench_restore_eval: issue 7's metric table for one synthetic folio. Restores truth/folio.obj
 // with automatic constraints (and, for reference, with constraints derived from the truth), runs
 // the global LSCM of the same mesh, and measures all three against truth/mesh.ply's flat_x/flat_y
-// and page.json (restore_metrics.h). Two reference rows show what the Jacobian model can reach
-// at best. Usage: bench_restore_eval FOLIO_DIR
+// and page.json (restore_metrics.h). Three reference rows, without constraints, show what the
+// Jacobian model can reach at best. Usage: bench_restore_eval FOLIO_DIR
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -100,7 +100,10 @@ int main(int argc, char** argv) {
     Eigen::MatrixX2d up = truth->flat;  // v up, as the solvers map
     up.col(1) = -up.col(1);
     const auto exact = param::mapJacobians(frames, *filled, up);
-    std::vector<Eigen::Matrix2d> model(exact.size());
+    // Exact inside the text block, the model outside: what knowing the writing's region
+    // perfectly (shear included) leaves to the unwritten margins.
+    std::vector<Eigen::Matrix2d> model(exact.size()), exactInBlock(exact.size());
+    const auto& block = truth->textBlockMm;
     for (std::size_t t = 0; t < exact.size(); ++t) {
       const Eigen::Matrix2d D = exact[t].inverse();  // surface per page
       const double alpha = D.col(0).norm(), beta = D.col(1).norm();
@@ -108,15 +111,20 @@ int main(int argc, char** argv) {
       Eigen::Matrix2d J;
       J << alpha * d, beta * Eigen::Vector2d(-d.y(), d.x());
       model[t] = J.inverse();
+      Eigen::Vector2d c = Eigen::Vector2d::Zero();
+      for (int k = 0; k < 3; ++k) c += truth->flat.row((*filled)(Eigen::Index(t), k)).transpose() / 3.0;
+      const bool inBlock = c.x() >= block[0] && c.y() >= block[1] && c.x() <= block[2] && c.y() <= block[3];
+      exactInBlock[t] = inBlock ? exact[t] : model[t];
     }
-    for (const bool full : {true, false}) {
+    const std::pair<const char*, const std::vector<Eigen::Matrix2d>*> references[] = {
+        {"true Jacobians", &exact}, {"true α, β, γ (model)", &model}, {"true J in text block", &exactInBlock}};
+    for (const auto& [name, targets] : references) {
       t0 = std::chrono::steady_clock::now();
-      auto solved = param::injectiveInversion(mesh->V, *filled, full ? exact : model, {});
+      auto solved = param::injectiveInversion(mesh->V, *filled, *targets, {});
       if (!solved) return fail("inversion", solved.error());
       auto metrics = restore::measureRestoration(mesh->F, solved->uv, *truth);
       if (!metrics) return fail("metrics", metrics.error());
-      row(full ? "true Jacobians" : "true α, β, γ (model)", *metrics,
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      row(name, *metrics, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     }
   }
   return 0;
