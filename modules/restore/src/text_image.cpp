@@ -10,7 +10,9 @@
 #include <Eigen/Dense>
 
 #include "image_ops.h"
+#include "recto/param/arap.h"
 #include "recto/param/lscm.h"
+#include "recto/restore/restoration.h"
 
 namespace recto::restore {
 namespace fs = std::filesystem;
@@ -233,34 +235,20 @@ double dominantTextAngle(const GreyImage& image, const OrientationOptions& optio
   }
   double angle = best * std::numbers::pi / 180.0;
 
-  // Half-turn: the profile around each x-band is skewed towards the ascenders (upwards, −r).
-  double skew = 0;
+  // Half-turn: the baseline is the sharper edge of a line (every letter stands on it, few
+  // descend), the x-line the softer (ascenders rise above it): going down the page (+r) the
+  // ink drops more steeply at the baseline than it rises at the x-line. (The skewness of the
+  // ink about each line, tried first, turned two of nine synthetic sheets upside down.)
+  double drop = 0, rise = 0;
   for (const auto& prof : tileProfiles(ink, tiles, angle, diag)) {
-    if (prof.empty()) continue;
-    const auto ac = autocorrelation(prof, int(3 * period));
-    const double pitch = pitchFromAutocorrelation(ac, int(0.3 * period));
-    if (pitch < 4) continue;
-    const auto sm = smooth(prof, pitch / 6.0);
-    const int half = int(pitch / 2);
-    for (int i = half; i + half < int(sm.size()); ++i) {
-      bool peak = sm[std::size_t(i)] > 0;
-      for (int j = i - half; j <= i + half && peak; ++j) peak = sm[std::size_t(j)] <= sm[std::size_t(i)] || j == i;
-      if (!peak) continue;
-      double m0 = 0, m1 = 0;
-      for (int j = i - half; j <= i + half; ++j) m0 += prof[std::size_t(j)], m1 += prof[std::size_t(j)] * j;
-      if (m0 <= 0) continue;
-      const double mu = m1 / m0;
-      double m2 = 0, m3 = 0;
-      for (int j = i - half; j <= i + half; ++j) {
-        const double d = j - mu;
-        m2 += prof[std::size_t(j)] * d * d;
-        m3 += prof[std::size_t(j)] * d * d * d;
-      }
-      m2 /= m0, m3 /= m0;
-      if (m2 > 0) skew += m0 * m3 / std::pow(m2, 1.5);
+    if (prof.size() < 3) continue;
+    const auto sm = smooth(prof, period / 20.0);
+    for (std::size_t i = 1; i + 1 < sm.size(); ++i) {
+      const double d = 0.5 * (sm[i + 1] - sm[i - 1]);
+      (d < 0 ? drop : rise) += d * d;
     }
   }
-  if (skew > 0) angle += std::numbers::pi;
+  if (rise > drop) angle += std::numbers::pi;
   return angle;
 }
 
@@ -394,7 +382,19 @@ Result<TextImage> makeTextImage(const mesh::TriangleMesh& mesh, const TextureIma
   if (!flat) return flat.error();
   if (context.stopRequested()) return Error{ErrorCode::Cancelled, "making the text image was stopped"};
   Eigen::MatrixX2d uv = flat->uv;
-  // LSCM's (u, v) is counter-clockwise with v up; rasters have v down, so mirror v to see the
+  if (options.flattening == TextImageFlattening::Arap) {
+    // A fold or a deep crumple makes a conformal map fan the lines out by tens of degrees,
+    // which no single rotation aligns; ARAP keeps them nearly straight. ARAP wants a disc:
+    // the holes are closed for the solve (their faces are not rendered).
+    auto filled = fillHoles(mesh.V, mesh.F);
+    if (filled) {
+      auto rigid = param::arap(mesh.V, *filled, param::ArapOptions{}, context);
+      if (rigid) uv = rigid->uv;
+      else if (rigid.error().code == ErrorCode::Cancelled) return rigid.error();
+    }
+    if (context.stopRequested()) return Error{ErrorCode::Cancelled, "making the text image was stopped"};
+  }
+  // The flat (u, v) is counter-clockwise with v up; rasters have v down, so mirror v to see the
   // front side as written.
   uv.col(1) *= -1.0;
 

@@ -1,5 +1,6 @@
 #pragma once
-/// The image the writing detectors read: the global LSCM of the sheet rendered as grey at a
+/// The image the writing detectors read: the sheet flattened (ARAP from the global LSCM, or
+/// the LSCM itself) and rendered as grey at a
 /// working resolution, rotated so the text runs along +u (left to right, lines top to bottom
 /// with v down), with the mapping pixel → surface point kept. The LSCM map is conformal but
 /// neither metric nor isometric, so every length measured in it is converted to the surface
@@ -54,7 +55,8 @@ struct OrientationOptions {
 /// The text direction of an image: the angle θ (radians, image frame x right, y down) such
 /// that the writing runs along (cos θ, sin θ), left to right and upright (the half-turn
 /// ambiguity of the profile is resolved by the ascender/descender asymmetry: Latin writing
-/// has more ink above its x-band than below).
+/// has more ascenders than descenders, so the ink drops more sharply at the baseline than it
+/// rises at the x-line).
 double dominantTextAngle(const GreyImage& image, const OrientationOptions& options = {});
 
 /// Rotates an image by −θ about its centre into a new canvas that holds all of it, so text
@@ -73,8 +75,15 @@ struct WritingScale {
 /// holds no measurable writing.
 Result<WritingScale> estimateWritingScale(const GreyImage& image);
 
+/// How makeTextImage flattens the sheet.
+enum class TextImageFlattening {
+  Lscm,  ///< the global LSCM: conformal, fans the lines out where the sheet is folded
+  Arap,  ///< ARAP from the LSCM (holes closed for the solve): nearly isometric, lines stay straight
+};
+
 /// Options of makeTextImage.
 struct TextImageOptions {
+  TextImageFlattening flattening = TextImageFlattening::Arap;
   double pixelsPerMm = 10.0;     ///< working resolution of the LSCM image (x-height ~3.4 mm → ~30 px)
   double backgroundSigmaMm = 4.0;  ///< background flattening (scorch, stains)
   OrientationOptions orientation;  ///< tile size and period are set from pixelsPerMm when left at 0
