@@ -1,9 +1,9 @@
 #pragma once
 /// The automatic mode of the restoration constraints (`recto-cli restore --auto`): on the
-/// textured mesh alone, the text-aligned LSCM image (text_image.h), every baseline traced
+/// textured mesh alone, the text-aligned flat image (text_image.h), every baseline traced
 /// (baseline_tracer.h), a letter template cut from the folio or given, its multi-scale NCC
 /// detections (letter_size.h) and the spacing of neighbouring baselines, turned into a
-/// ConstraintSet. All scales are surface lengths (the LSCM image's per-face Jacobian converts
+/// ConstraintSet. All scales are surface lengths (the text image's per-face Jacobian converts
 /// image lengths), relative to one common factor:
 ///  - Letter: along, across = the template's horizontal, vertical scale at the letter;
 ///    xHeightMm = across × template x-height (surface mm).
@@ -33,7 +33,7 @@ struct AutoConstraintOptions {
   TextImageOptions textImage;        ///< working resolution and orientation search
   BaselineTracerOptions tracer;      ///< dynamic-programming tracer
   LetterSizeOptions letters;         ///< template building and NCC detection
-  double pointSpacingMm = 10.0;      ///< spacing of a TextLine's points (LSCM mm ≈ surface mm); denser lines over-constrain the inversion
+  double pointSpacingMm = 10.0;      ///< spacing of a TextLine's points (text-image mm ≈ surface mm); denser lines over-constrain the inversion
   double pitchSpacingMm = 8.0;       ///< spacing of LinePitch samples along each line
   bool findMargins = true;           ///< detect the text block's margins as verticals
   MarginOptions margins;             ///< ink ends and their chaining

@@ -1,10 +1,9 @@
 #pragma once
 /// The image the writing detectors read: the sheet flattened (ARAP from the global LSCM, or
-/// the LSCM itself) and rendered as grey at a
-/// working resolution, rotated so the text runs along +u (left to right, lines top to bottom
-/// with v down), with the mapping pixel → surface point kept. The LSCM map is conformal but
-/// neither metric nor isometric, so every length measured in it is converted to the surface
-/// with the map's per-face Jacobian (surfaceScale).
+/// the LSCM itself) and rendered as grey at a working resolution, rotated so the text runs
+/// along +u (left to right, lines top to bottom with v down), with the mapping pixel →
+/// surface point kept. Neither flattening is metric, so every length measured in the image is
+/// converted to the surface with the map's per-face Jacobian (surfaceScale).
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -84,18 +83,18 @@ enum class TextImageFlattening {
 /// Options of makeTextImage.
 struct TextImageOptions {
   TextImageFlattening flattening = TextImageFlattening::Arap;
-  double pixelsPerMm = 10.0;     ///< working resolution of the LSCM image (x-height ~3.4 mm → ~30 px)
+  double pixelsPerMm = 10.0;     ///< working resolution of the text image (x-height ~3.4 mm → ~30 px)
   double backgroundSigmaMm = 4.0;  ///< background flattening (scorch, stains)
   OrientationOptions orientation;  ///< tile size and period are set from pixelsPerMm when left at 0
   [[nodiscard]] Status Check() const;
 };
 
-/// The text-aligned LSCM image of a sheet and its mapping to the surface.
+/// The text-aligned flat image of a sheet and its mapping to the surface.
 struct TextImage {
-  Eigen::MatrixX2d uv;     ///< #V×2 the rotated LSCM map (mm of the LSCM frame): text along +u, v down the page
+  Eigen::MatrixX2d uv;     ///< #V×2 the rotated flat map (its mm): text along +u, v down the page
   FlatRaster raster;       ///< the texture through uv, with face map
   GreyImage grey;          ///< background-flattened brightness of raster, mask = alpha
-  double rotationRad = 0;  ///< angle of the text in the unrotated LSCM raster (before alignment)
+  double rotationRad = 0;  ///< angle of the text in the unrotated flat raster (before alignment)
   /// Per face: surface mm per uv mm along u (column 0) and along v (column 1).
   Eigen::MatrixX2d surfaceScale;
   /// The surface point under a pixel position, or nullopt off the sheet.
@@ -106,9 +105,10 @@ struct TextImage {
   [[nodiscard]] std::optional<Eigen::Vector2d> surfacePerPixel(const Eigen::Vector2d& pixel) const;
 };
 
-/// Computes the global LSCM of `mesh`, renders it at options.pixelsPerMm, finds the text
-/// direction and re-renders rotated so the text runs along +u. BadInput for a mesh LSCM
-/// rejects (not a disc) or without texture; Cancelled when stopped.
+/// Flattens `mesh` (options.flattening; ARAP falls back to the LSCM when it fails), renders it
+/// at options.pixelsPerMm, finds the text direction and re-renders rotated so the text runs
+/// along +u. BadInput for a mesh LSCM rejects (not one connected piece with a boundary) or
+/// without texture; Cancelled when stopped.
 Result<TextImage> makeTextImage(const mesh::TriangleMesh& mesh, const TextureImage& texture,
                                 const TextImageOptions& options = {}, const JobContext& context = JobContext::none());
 
