@@ -3,7 +3,9 @@
 // camera centres (Umeyama, matched by image name); its scale is the metric scale error. Then:
 // RMS and 95th-percentile distance of the sheet's vertices to the true sheet, and the share of
 // the true sheet's area within 1 mm of the result (true vertices, area-weighted); and issue 6's
-// accuracy of the QA maps computed from the reconstruction against the true cameras.
+// accuracy of the QA maps computed from the reconstruction against the true cameras; and the
+// texture: the run's texture/folio.obj rendered at the true page positions of its (aligned)
+// vertices and correlated with the true page over the text block.
 // Usage: bench_reconstruct_eval RUN_DIR FOLIO_DIR
 #include <Eigen/Geometry>
 
@@ -12,6 +14,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <numeric>
 #include <string>
 #include <vector>
 
@@ -23,9 +26,158 @@
 #include "recto/reconstruct/camera_sampling.h"
 #include "recto/reconstruct/colmap_model.h"
 #include "recto/reconstruct/sheet_texture.h"
+#include "recto/restore/flat_raster.h"
+#include "recto/restore/restore_metrics.h"
 
 using namespace recto;
 namespace fs = std::filesystem;
+
+namespace {
+
+double grey(const std::uint8_t* rgb) { return (0.299 * rgb[0] + 0.587 * rgb[1] + 0.114 * rgb[2]) / 255.0; }
+
+// Issue 5's texture figure: each vertex of the run's textured mesh, aligned into the truth's
+// frame, takes the true page position of its closest point on the true sheet (vertices over
+// 1 mm away take none, and their faces are left out); the texture rendered through those
+// positions is the page as the reconstruction shows it. Its NCC with the true page over the
+// text block, in 10 mm tiles: as placed, and with each tile's best shift within ±6 mm (the
+// sheet's place along itself is off by 1.5–3 mm on crumpled seed 1, a smooth field; what is
+// left is blur or ghosting, not placement).
+int textureAgainstPage(const fs::path& run, const fs::path& folio, const Eigen::Matrix4d& aligned,
+                       const mesh::TriangleMesh& trueSheet, const reconstruct::test::MeshDistance& toTruth) {
+  auto textured = mesh::readObj(run / "texture" / "folio.obj");
+  auto truth = restore::readSyntheticTruth(folio / "truth");
+  if (!textured || !truth) {
+    std::fprintf(stderr, "bench_reconstruct_eval: cannot read texture/folio.obj or the page truth\n");
+    return 2;
+  }
+  auto texture = restore::loadTexture(*textured, run / "texture");
+  mesh::TriangleMesh pageMesh;  // only to read page.png the way textures are read
+  pageMesh.F = Eigen::MatrixX3i::Zero(1, 3);
+  pageMesh.FTC = pageMesh.F;
+  pageMesh.TC = Eigen::MatrixX2d::Zero(1, 2);
+  pageMesh.texture = "page.png";
+  auto page = restore::loadTexture(pageMesh, folio / "truth");
+  if (!texture || !page) {
+    std::fprintf(stderr, "bench_reconstruct_eval: cannot read the run's texture or truth/page.png\n");
+    return 2;
+  }
+  const Eigen::MatrixX3d& V = textured->V;
+  Eigen::MatrixX2d uv = Eigen::MatrixX2d::Zero(V.rows(), 2);
+  std::vector<char> valid(std::size_t(V.rows()), 0);
+  for (Eigen::Index v = 0; v < V.rows(); ++v) {
+    const Eigen::Vector3d p = aligned.block<3, 3>(0, 0) * V.row(v).transpose() + aligned.block<3, 1>(0, 3);
+    int face = -1;
+    if (!(toTruth.distance(p, &face) <= 1.0) || face < 0) continue;
+    const Eigen::Vector3d a = trueSheet.V.row(trueSheet.F(face, 0)), b = trueSheet.V.row(trueSheet.F(face, 1)),
+                          c = trueSheet.V.row(trueSheet.F(face, 2));
+    const Eigen::Vector3d q = reconstruct::test::closestOnTriangle(p, a, b, c);
+    const double twiceArea = (b - a).cross(c - a).norm();
+    if (!(twiceArea > 0)) continue;
+    const Eigen::Vector3d w((b - q).cross(c - q).norm() / twiceArea, (c - q).cross(a - q).norm() / twiceArea,
+                            (a - q).cross(b - q).norm() / twiceArea);
+    for (int k = 0; k < 3; ++k) uv.row(v) += w(k) * truth->flat.row(trueSheet.F(face, k));
+    valid[std::size_t(v)] = 1;
+  }
+  mesh::TriangleMesh kept = *textured;
+  std::vector<Eigen::Index> faces;
+  for (Eigen::Index f = 0; f < textured->F.rows(); ++f) {
+    if (valid[std::size_t(textured->F(f, 0))] && valid[std::size_t(textured->F(f, 1))] && valid[std::size_t(textured->F(f, 2))]) {
+      faces.push_back(f);
+    }
+  }
+  kept.F.resize(Eigen::Index(faces.size()), 3);
+  kept.FTC.resize(Eigen::Index(faces.size()), 3);
+  for (std::size_t i = 0; i < faces.size(); ++i) {
+    kept.F.row(Eigen::Index(i)) = textured->F.row(faces[i]);
+    kept.FTC.row(Eigen::Index(i)) = textured->FTC.row(faces[i]);
+  }
+  restore::FlatRasterOptions options;
+  options.pixelsPerMm = 8.0;
+  auto raster = restore::renderFlatRaster(kept, *texture, uv, options);
+  if (!raster) {
+    std::fprintf(stderr, "bench_reconstruct_eval: %s\n", raster.error().message.c_str());
+    return 2;
+  }
+  const double pagePpm = double(page->width) / truth->pageWidthMm;
+  const auto pageGrey = [&](const Eigen::Vector2d& mm) {
+    const double x = mm.x() * pagePpm - 0.5, y = mm.y() * pagePpm - 0.5;
+    const int i = int(std::floor(x)), j = int(std::floor(y));
+    if (i < 0 || j < 0 || i + 1 >= page->width || j + 1 >= page->height) return std::nan("");
+    const double tx = x - i, ty = y - j;
+    const auto at = [&](int u, int v) { return grey(&page->rgb[(std::size_t(v) * page->width + u) * 3]); };
+    return (1 - ty) * ((1 - tx) * at(i, j) + tx * at(i + 1, j)) + ty * ((1 - tx) * at(i, j + 1) + tx * at(i + 1, j + 1));
+  };
+  struct Tile {
+    std::vector<Eigen::Vector2d> at;
+    std::vector<double> ours;
+  };
+  std::map<std::pair<int, int>, Tile> tiles;
+  const auto& block = truth->textBlockMm;
+  for (int y = 0; y < raster->height; ++y) {
+    for (int x = 0; x < raster->width; ++x) {
+      const std::uint8_t* px = &raster->rgba[(std::size_t(y) * raster->width + x) * 4];
+      if (px[3] != 255) continue;
+      const Eigen::Vector2d mm = raster->toFlat(Eigen::Vector2d(x + 0.5, y + 0.5));
+      if (mm.x() < block[0] || mm.y() < block[1] || mm.x() > block[2] || mm.y() > block[3]) continue;
+      Tile& t = tiles[{int(std::floor(mm.x() / 10)), int(std::floor(mm.y() / 10))}];
+      t.at.push_back(mm);
+      t.ours.push_back(grey(px));
+    }
+  }
+  const auto ncc = [&](const Tile& t, const Eigen::Vector2d& shift) {
+    double sa = 0, sb = 0, saa = 0, sbb = 0, sab = 0;
+    int n = 0;
+    for (std::size_t i = 0; i < t.at.size(); ++i) {
+      const double b = pageGrey(t.at[i] + shift);
+      if (!std::isfinite(b)) continue;
+      const double a = t.ours[i];
+      sa += a, sb += b, saa += a * a, sbb += b * b, sab += a * b, ++n;
+    }
+    if (n < 100) return std::nan("");
+    const double va = saa - sa * sa / n, vb = sbb - sb * sb / n;
+    return va > 0 && vb > 0 ? (sab - sa * sb / n) / std::sqrt(va * vb) : std::nan("");
+  };
+  std::vector<double> placed, shifted, shiftMm;
+  for (const auto& [key, t] : tiles) {
+    if (t.at.size() < 2000) continue;  // tiles mostly off the result
+    const double here = ncc(t, Eigen::Vector2d::Zero());
+    if (!std::isfinite(here)) continue;
+    // Coarse to fine: ±6 mm in 0.5 mm steps, then ±0.25 mm in 0.125 mm steps about the best.
+    double best = here;
+    Eigen::Vector2d bestShift = Eigen::Vector2d::Zero();
+    for (const double step : {0.5, 0.125}) {
+      const Eigen::Vector2d centre = bestShift;
+      const int reach = step > 0.2 ? 12 : 2;
+      for (int j = -reach; j <= reach; ++j) {
+        for (int i = -reach; i <= reach; ++i) {
+          const Eigen::Vector2d shift = centre + step * Eigen::Vector2d(i, j);
+          if (const double v = ncc(t, shift); v > best) best = v, bestShift = shift;
+        }
+      }
+    }
+    shiftMm.push_back(bestShift.norm());
+    placed.push_back(here);
+    shifted.push_back(best);
+  }
+  if (placed.empty()) {
+    std::printf("texture: no text-block tile of the result lies on the true sheet\n");
+    return 0;
+  }
+  std::printf("texture vs the true page over the text block (%zu tiles of 10 mm, %.0f %% of the block's area "
+              "rendered): NCC as placed median %.3f (10th percentile %.3f); with each tile's best shift "
+              "within ±6 mm (median shift %.2f mm) median %.3f (10th %.3f)\n",
+              placed.size(),
+              100.0 * double(std::accumulate(tiles.begin(), tiles.end(), std::size_t(0),
+                                             [](std::size_t s, const auto& kv) { return s + kv.second.at.size(); })) /
+                  (options.pixelsPerMm * options.pixelsPerMm * (block[2] - block[0]) * (block[3] - block[1])),
+              reconstruct::test::quantile(placed, 0.5), reconstruct::test::quantile(placed, 0.1),
+              reconstruct::test::quantile(shiftMm, 0.5), reconstruct::test::quantile(shifted, 0.5),
+              reconstruct::test::quantile(shifted, 0.1));
+  return 0;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   recto::keepFreedMemoryForReuse();  // as the product's mains do: timings match the tools
@@ -99,6 +251,7 @@ int main(int argc, char** argv) {
   for (Eigen::Index v = 0; v < V.rows(); ++v) {
     V.row(v) = (T.block<3, 3>(0, 0) * V.row(v).transpose() + T.block<3, 1>(0, 3)).transpose();
   }
+  Eigen::Matrix4d aligned = T;  // the run's frame → the truth's, ICP included
   const reconstruct::test::MeshDistance toTruth(trueSheet->V, trueSheet->F, 10.0);
   // Refine the camera alignment by rigid ICP of the sheet onto the true sheet (the cameras are
   // far from the sheet, so a small rotation error of their fit shifts the sheet by millimetres).
@@ -123,6 +276,7 @@ int main(int argc, char** argv) {
       Q.col(Eigen::Index(i)) = q[i];
     }
     const Eigen::Matrix4d R = Eigen::umeyama(P, Q, false);
+    aligned = R * aligned;
     for (Eigen::Index v = 0; v < V.rows(); ++v) {
       V.row(v) = (R.block<3, 3>(0, 0) * V.row(v).transpose() + R.block<3, 1>(0, 3)).transpose();
     }
@@ -205,5 +359,5 @@ int main(int argc, char** argv) {
               dpiError.size(), 100 * reconstruct::test::quantile(dpiError, 0.5),
               100 * reconstruct::test::quantile(dpiError, 0.95), 100 * reconstruct::test::quantile(anisotropyError, 0.5),
               100 * reconstruct::test::quantile(anisotropyError, 0.95));
-  return 0;
+  return textureAgainstPage(run, folio, aligned, *trueSheet, toTruth);
 }
