@@ -139,6 +139,8 @@ int textureAgainstPage(const fs::path& run, const fs::path& folio, const Eigen::
     return va > 0 && vb > 0 ? (sab - sa * sb / n) / std::sqrt(va * vb) : std::nan("");
   };
   std::vector<double> placed, shifted, shiftMm;
+  std::vector<const Tile*> measured;
+  std::vector<Eigen::Vector2d> centres, moved;
   for (const auto& [key, t] : tiles) {
     if (t.at.size() < 2000) continue;  // tiles mostly off the result
     const double here = ncc(t, Eigen::Vector2d::Zero());
@@ -159,19 +161,42 @@ int textureAgainstPage(const fs::path& run, const fs::path& folio, const Eigen::
     shiftMm.push_back(bestShift.norm());
     placed.push_back(here);
     shifted.push_back(best);
+    measured.push_back(&t);
+    centres.push_back(Eigen::Vector2d((key.first + 0.5) * 10, (key.second + 0.5) * 10));
+    moved.push_back(centres.back() + bestShift);
+  }
+  // One similarity of the page fitted to the tiles' shifts (the frame a reconstruction cannot
+  // know, beyond what the camera and ICP alignment fixed); the NCC at what it leaves is the
+  // placement error of the texture itself.
+  std::vector<double> global;
+  if (centres.size() >= 3) {
+    Eigen::MatrixXd A(2, Eigen::Index(centres.size())), B(2, Eigen::Index(centres.size()));
+    for (std::size_t i = 0; i < centres.size(); ++i) {
+      A.col(Eigen::Index(i)) = centres[i];
+      B.col(Eigen::Index(i)) = moved[i];
+    }
+    const Eigen::MatrixXd S = Eigen::umeyama(A, B, true);
+    for (std::size_t i = 0; i < centres.size(); ++i) {
+      const Eigen::Vector2d& c = centres[i];
+      const Eigen::Vector2d shift(S(0, 0) * c.x() + S(0, 1) * c.y() + S(0, 2) - c.x(),
+                                  S(1, 0) * c.x() + S(1, 1) * c.y() + S(1, 2) - c.y());
+      global.push_back(ncc(*measured[i], shift));
+    }
   }
   if (placed.empty()) {
     std::printf("texture: no text-block tile of the result lies on the true sheet\n");
     return 0;
   }
   std::printf("texture vs the true page over the text block (%zu tiles of 10 mm, %.0f %% of the block's area "
-              "rendered): NCC as placed median %.3f (10th percentile %.3f); with each tile's best shift "
-              "within ±6 mm (median shift %.2f mm) median %.3f (10th %.3f)\n",
+              "rendered): NCC as placed median %.3f (10th percentile %.3f); after one similarity of the "
+              "page median %.3f (10th %.3f); with each tile's best shift within ±6 mm (median shift %.2f mm) "
+              "median %.3f (10th %.3f)\n",
               placed.size(),
               100.0 * double(std::accumulate(tiles.begin(), tiles.end(), std::size_t(0),
                                              [](std::size_t s, const auto& kv) { return s + kv.second.at.size(); })) /
                   (options.pixelsPerMm * options.pixelsPerMm * (block[2] - block[0]) * (block[3] - block[1])),
               reconstruct::test::quantile(placed, 0.5), reconstruct::test::quantile(placed, 0.1),
+              reconstruct::test::quantile(global, 0.5), reconstruct::test::quantile(global, 0.1),
               reconstruct::test::quantile(shiftMm, 0.5), reconstruct::test::quantile(shifted, 0.5),
               reconstruct::test::quantile(shifted, 0.1));
   return 0;
