@@ -180,15 +180,13 @@ Result<Eigen::MatrixX2d> JacobianFieldSolver::textDirections(const ConstraintSet
     // lines' tangents nearest its points (text direction = tangent turned −90°, i.e. top →
     // bottom rotated to the right), else take the points as listed top to bottom. Nearest
     // tangents, not a lines-only field: that would cost a factorization per edit.
+    const auto faceCentre = [&](int f) -> Eigen::Vector3d {
+      return (m.V.row(m.F(f, 0)) + m.V.row(m.F(f, 1)) + m.V.row(m.F(f, 2))).transpose() / 3.0;
+    };
     std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> lineTangents;  // face centre, tangent
-    for (const auto& [f, d] : acc) {
-      Eigen::Vector3d c = Eigen::Vector3d::Zero();
-      for (int k = 0; k < 3; ++k) c += m.V.row(m.F(f, k)).transpose() / 3.0;
-      lineTangents.emplace_back(c, d);
-    }
+    for (const auto& [f, d] : acc) lineTangents.emplace_back(faceCentre(f), d);
     const auto nearestLineTangent = [&](int f) -> Eigen::Vector3d {
-      Eigen::Vector3d c = Eigen::Vector3d::Zero();
-      for (int k = 0; k < 3; ++k) c += m.V.row(m.F(f, k)).transpose() / 3.0;
+      const Eigen::Vector3d c = faceCentre(f);
       double best = std::numeric_limits<double>::infinity();
       Eigen::Vector3d t = Eigen::Vector3d::Zero();
       for (const auto& [p, d] : lineTangents) {
