@@ -12,6 +12,7 @@
 #include "recto/core/memory_tuning.h"
 #include "recto/mesh/mesh_io.h"
 #include "recto/restore/auto_constraints.h"
+#include "recto/restore/fill_holes.h"
 #include "recto/restore/flat_raster.h"
 #include "recto/restore/restoration.h"
 #include "recto/restore/restore_metrics.h"

@@ -349,6 +349,57 @@ TEST(AutoConstraints, TemplateRoundTrip) {
   EXPECT_FALSE(loadLetterTemplate(dir / "missing.png").isOk());
 }
 
+// The text image reads left to right and top down: the affine fit of its (u, v) to the true page
+// position (x right, y down the page) has a positive diagonal, so no half turn; and its face
+// map agrees with its uv (each pixel centre lies in the face the map names), turned or not.
+// The page can also be written upside down on the sheet: the texture turned half round (each
+// vertex then shows the page at (W − x, H − y)).
+TEST(AutoConstraints, TextImageStandsUpright) {
+  for (const auto preset : {synth::Preset::Shrunk, synth::Preset::Crumpled}) {
+    const auto folio = makeFolio(preset, 1);
+    for (const bool turned : {false, true}) {
+      TextureImage texture = folio->texture;
+      Eigen::MatrixX2d page = folio->flat;
+      if (turned) {
+        const std::size_t n = texture.rgb.size() / 3;
+        for (std::size_t i = 0; i < n / 2; ++i) {
+          std::swap_ranges(texture.rgb.begin() + std::ptrdiff_t(3 * i), texture.rgb.begin() + std::ptrdiff_t(3 * i + 3),
+                           texture.rgb.begin() + std::ptrdiff_t(3 * (n - 1 - i)));
+        }
+        page.col(0) = (folio->pageWidthMm - page.col(0).array()).matrix();
+        page.col(1) = (folio->pageHeightMm - page.col(1).array()).matrix();
+      }
+      auto image = makeTextImage(folio->sheet, texture);
+      ASSERT_TRUE(image.isOk()) << image.error().message;
+      const std::string what =
+          std::string(preset == synth::Preset::Shrunk ? "shrunk" : "crumpled") + (turned ? ", turned" : "");
+      Eigen::MatrixXd A(page.rows(), 3);
+      A << page, Eigen::VectorXd::Ones(page.rows());
+      const Eigen::MatrixXd fit = A.colPivHouseholderQr().solve(image->uv);  // 3×2: page → (u, v)
+      EXPECT_GT(fit(0, 0), 0.5) << what;
+      EXPECT_GT(fit(1, 1), 0.5) << what;
+      const FlatRaster& r = image->raster;
+      int checked = 0, outside = 0;
+      for (int y = 0; y < r.height; y += 7) {
+        for (int x = 0; x < r.width; x += 7) {
+          const int f = r.face[std::size_t(y) * r.width + x];
+          if (f < 0) continue;
+          const Eigen::Vector2d q = r.toFlat(Eigen::Vector2d(x + 0.5, y + 0.5));
+          const Eigen::Vector2d a = image->uv.row(folio->sheet.F(f, 0)), b = image->uv.row(folio->sheet.F(f, 1)),
+                                c = image->uv.row(folio->sheet.F(f, 2));
+          Eigen::Matrix2d P;
+          P << b - a, c - a;
+          const Eigen::Vector2d w = P.inverse() * (q - a);
+          ++checked;
+          if (w.minCoeff() < -1e-6 || w.sum() > 1 + 1e-6) ++outside;
+        }
+      }
+      EXPECT_GT(checked, 10000) << what;
+      EXPECT_EQ(outside, 0) << what;
+    }
+  }
+}
+
 // A real photograph of a curled book page: the tracer runs on a plain image and finds lines.
 TEST(AutoConstraints, TracerRunsOnARealCurledPage) {
   const char* shared = std::getenv("RECTO_SHARED_DATA");

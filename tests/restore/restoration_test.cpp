@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <iostream>
 
-#include "recto/mesh/topology.h"
 #include "recto/param/poisson.h"
 #include "restore_truth.h"
 
@@ -63,17 +62,6 @@ void expectIssueNumbers(synth::Preset preset, std::uint64_t seed) {
 TEST(Restoration, ShrunkFolioWithTruthConstraintsMeetsTheIssue) { expectIssueNumbers(synth::Preset::Shrunk, 2); }
 
 TEST(Restoration, CrumpledFolioWithTruthConstraintsMeetsTheIssue) { expectIssueNumbers(synth::Preset::Crumpled, 3); }
-
-TEST(Restoration, HolesAreClosedIntoADisc) {
-  const auto folio = makeTruthFolio(synth::Preset::Shrunk, 2, 8000);
-  int holes = 0;
-  auto filled = fillHoles(folio.sheet.V, folio.sheet.F, &holes);
-  ASSERT_TRUE(filled.isOk()) << filled.error().message;
-  EXPECT_EQ(holes, int(mesh::boundaryLoops(folio.sheet.F, int(folio.sheet.V.rows())).size()) - 1);
-  EXPECT_GT(holes, 0);
-  EXPECT_TRUE(mesh::checkDisc(*filled, int(folio.sheet.V.rows())).isOk());
-  EXPECT_TRUE((filled->topRows(folio.sheet.F.rows()).array() == folio.sheet.F.array()).all());
-}
 
 TEST(Restoration, ContradictoryLinesGiveAnErrorOrAFlipFreeMap) {
   const auto folio = makeTruthFolio(synth::Preset::Shrunk, 4, 8000);

@@ -3,6 +3,8 @@
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imageio.h>
 
+#include <Eigen/LU>
+
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -46,19 +48,27 @@ Status FlatRasterOptions::Check() const {
 
 namespace {
 
-// Bilinear lookup of an OBJ texture coordinate (t grows upwards), clamped to the image.
-void sampleTexture(const TextureImage& texture, double s, double t, std::uint8_t* out) {
+// Adds the bilinear lookup of an OBJ texture coordinate (t grows upwards, clamped to the image)
+// to `sum`.
+void addTexture(const TextureImage& texture, double s, double t, double* sum) {
   const double x = std::clamp(s * texture.width - 0.5, 0.0, double(texture.width - 1));
   const double y = std::clamp((1.0 - t) * texture.height - 0.5, 0.0, double(texture.height - 1));
   const int x0 = int(x), y0 = int(y);
   const int x1 = std::min(x0 + 1, texture.width - 1), y1 = std::min(y0 + 1, texture.height - 1);
   const double fx = x - x0, fy = y - y0;
-  const auto at = [&](int px, int py, int c) { return double(texture.rgb[(std::size_t(py) * texture.width + px) * 3 + c]); };
-  for (int c = 0; c < 3; ++c) {
-    const double top = at(x0, y0, c) * (1 - fx) + at(x1, y0, c) * fx;
-    const double bottom = at(x0, y1, c) * (1 - fx) + at(x1, y1, c) * fx;
-    out[c] = std::uint8_t(std::lround(std::clamp(top * (1 - fy) + bottom * fy, 0.0, 255.0)));
-  }
+  const std::uint8_t* p00 = &texture.rgb[(std::size_t(y0) * texture.width + x0) * 3];
+  const std::uint8_t* p10 = &texture.rgb[(std::size_t(y0) * texture.width + x1) * 3];
+  const std::uint8_t* p01 = &texture.rgb[(std::size_t(y1) * texture.width + x0) * 3];
+  const std::uint8_t* p11 = &texture.rgb[(std::size_t(y1) * texture.width + x1) * 3];
+  const double w00 = (1 - fx) * (1 - fy), w10 = fx * (1 - fy), w01 = (1 - fx) * fy, w11 = fx * fy;
+  for (int c = 0; c < 3; ++c) sum[c] += w00 * p00[c] + w10 * p10[c] + w01 * p01[c] + w11 * p11[c];
+}
+
+// The bilinear lookup as 8-bit RGB.
+void sampleTexture(const TextureImage& texture, double s, double t, std::uint8_t* out) {
+  double sum[3] = {0, 0, 0};
+  addTexture(texture, s, t, sum);
+  for (int c = 0; c < 3; ++c) out[c] = std::uint8_t(std::lround(std::clamp(sum[c], 0.0, 255.0)));
 }
 
 // Barycentric weights of p in the 2D triangle (a, b, c); nullopt for a degenerate triangle.
@@ -69,6 +79,23 @@ std::optional<Eigen::Vector3d> barycentric2d(const Eigen::Vector2d& a, const Eig
   const double w1 = ((p.x() - a.x()) * (c.y() - a.y()) - (c.x() - a.x()) * (p.y() - a.y())) / det;
   const double w2 = ((b.x() - a.x()) * (p.y() - a.y()) - (p.x() - a.x()) * (b.y() - a.y())) / det;
   return Eigen::Vector3d(1.0 - w1 - w2, w1, w2);
+}
+
+// Samples per pixel side so that neighbouring samples lie at most about a texel apart: the
+// texture's stretch over the pixel grid, from the face's pixel → texel map (at most 8).
+int samplesPerSide(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
+                   const Eigen::Vector2d& ta, const Eigen::Vector2d& tb, const Eigen::Vector2d& tc,
+                   const TextureImage& texture) {
+  Eigen::Matrix2d P, T;
+  P << b - a, c - a;
+  T << tb - ta, tc - ta;
+  T.row(0) *= texture.width;
+  T.row(1) *= texture.height;
+  if (std::abs(P.determinant()) < 1e-12) return 1;
+  const Eigen::Matrix2d J = T * P.inverse();  // texels per pixel, column k along pixel axis k
+  const double stretch = std::max(J.col(0).norm(), J.col(1).norm());
+  if (!std::isfinite(stretch)) return 1;
+  return std::clamp(int(std::ceil(stretch - 1e-6)), 1, 8);
 }
 
 }  // namespace
@@ -121,6 +148,15 @@ Result<FlatRaster> renderFlatRaster(const mesh::TriangleMesh& mesh, const Textur
     const int x1 = std::min(raster.width - 1, int(std::ceil(std::max({a.x(), b.x(), c.x()}) - 0.5)));
     const int y0 = std::max(0, int(std::floor(std::min({a.y(), b.y(), c.y()}) - 0.5)));
     const int y1 = std::min(raster.height - 1, int(std::ceil(std::max({a.y(), b.y(), c.y()}) - 0.5)));
+    const Eigen::Vector2d ta = mesh.TC.row(mesh.FTC(f, 0)).transpose(), tb = mesh.TC.row(mesh.FTC(f, 1)).transpose(),
+                          tc = mesh.TC.row(mesh.FTC(f, 2)).transpose();
+    // Where the texture is finer than the raster, a pixel averages n×n samples over its own
+    // area (a box filter): one bilinear lookup per pixel would alias fine strokes away.
+    const int n = samplesPerSide(a, b, c, ta, tb, tc, texture);
+    // Barycentric weights (of b and c) are affine in the pixel position q: B (q − a).
+    Eigen::Matrix2d P;
+    P << b - a, c - a;
+    const Eigen::Matrix2d B = std::abs(P.determinant()) > 1e-300 ? Eigen::Matrix2d(P.inverse()) : Eigen::Matrix2d::Zero();
     for (int y = y0; y <= y1; ++y) {
       for (int x = x0; x <= x1; ++x) {
         const auto weights = barycentric2d(a, b, c, Eigen::Vector2d(x + 0.5, y + 0.5));
@@ -129,10 +165,27 @@ Result<FlatRaster> renderFlatRaster(const mesh::TriangleMesh& mesh, const Textur
         const std::size_t p = std::size_t(y) * raster.width + x;
         if (face[p] >= 0) continue;
         face[p] = std::int32_t(f);
-        Eigen::Vector2d st = Eigen::Vector2d::Zero();
-        for (int k = 0; k < 3; ++k) st += (*weights)(k) * mesh.TC.row(mesh.FTC(f, k)).transpose();
-        sampleTexture(texture, st.x(), st.y(), &raster.rgba[p * 4]);
-        raster.rgba[p * 4 + 3] = 255;
+        std::uint8_t* out = &raster.rgba[p * 4];
+        const Eigen::Vector2d centre = (*weights)(0) * ta + (*weights)(1) * tb + (*weights)(2) * tc;
+        sampleTexture(texture, centre.x(), centre.y(), out);
+        if (n > 1) {
+          // Only samples inside the face: beyond it an atlas holds other charts.
+          double sum[3] = {0, 0, 0};
+          int count = 0;
+          for (int j = 0; j < n; ++j) {
+            for (int i = 0; i < n; ++i) {
+              const Eigen::Vector2d bw = B * (Eigen::Vector2d(x + (i + 0.5) / n, y + (j + 0.5) / n) - a);
+              if (bw.x() < -1e-9 || bw.y() < -1e-9 || 1.0 - bw.x() - bw.y() < -1e-9) continue;
+              const Eigen::Vector2d st = ta + bw.x() * (tb - ta) + bw.y() * (tc - ta);
+              addTexture(texture, st.x(), st.y(), sum);
+              ++count;
+            }
+          }
+          if (count > 0) {
+            for (int k = 0; k < 3; ++k) out[k] = std::uint8_t(std::lround(sum[k] / count));
+          }
+        }
+        out[3] = 255;
       }
     }
   }

@@ -1,7 +1,5 @@
 #include "recto/restore/restoration.h"
 
-
-
 #include <Eigen/Geometry>
 #include <Eigen/LU>
 
@@ -15,61 +13,13 @@
 #include "recto/param/poisson.h"
 #include "recto/param/triangle_frames.h"
 #include "recto/restore/constraint_io.h"
+#include "recto/restore/fill_holes.h"
 
 namespace recto::restore {
 namespace {
 
 using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
-
-double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
-
-/// Ear clipping of a counter-clockwise simple polygon; each step takes the ear whose smallest
-/// angle is largest (better-shaped fill triangles). Returns index triples into `q`.
-bool earClip(const std::vector<Eigen::Vector2d>& q, double minArea, std::vector<std::array<int, 3>>& out) {
-  std::vector<int> ring(q.size());
-  for (std::size_t i = 0; i < q.size(); ++i) ring[i] = int(i);
-  const auto minAngle = [&](int a, int b, int c) {
-    const Eigen::Vector2d p[3] = {q[std::size_t(a)], q[std::size_t(b)], q[std::size_t(c)]};
-    double m = M_PI;
-    for (int k = 0; k < 3; ++k) {
-      const Eigen::Vector2d u = p[(k + 1) % 3] - p[k], w = p[(k + 2) % 3] - p[k];
-      m = std::min(m, std::atan2(std::abs(cross2(u, w)), u.dot(w)));
-    }
-    return m;
-  };
-  while (ring.size() > 3) {
-    const std::size_t n = ring.size();
-    int best = -1;
-    double bestQuality = -1;
-    for (std::size_t i = 0; i < n; ++i) {
-      const int a = ring[(i + n - 1) % n], b = ring[i], c = ring[(i + 1) % n];
-      const Eigen::Vector2d &pa = q[std::size_t(a)], &pb = q[std::size_t(b)], &pc = q[std::size_t(c)];
-      if (0.5 * cross2(pb - pa, pc - pa) <= minArea) continue;
-      bool empty = true;
-      for (std::size_t j = 0; j < n && empty; ++j) {
-        const int v = ring[j];
-        if (v == a || v == b || v == c) continue;
-        const Eigen::Vector2d& p = q[std::size_t(v)];
-        empty = !(cross2(pb - pa, p - pa) >= 0 && cross2(pc - pb, p - pb) >= 0 && cross2(pa - pc, p - pc) >= 0);
-      }
-      if (!empty) continue;
-      const double quality = minAngle(a, b, c);
-      if (quality > bestQuality) {
-        bestQuality = quality;
-        best = int(i);
-      }
-    }
-    if (best < 0) return false;
-    const std::size_t i = std::size_t(best);
-    out.push_back({ring[(i + n - 1) % n], ring[i], ring[(i + 1) % n]});
-    ring.erase(ring.begin() + std::ptrdiff_t(i));
-  }
-  const Eigen::Vector2d &pa = q[std::size_t(ring[0])], &pb = q[std::size_t(ring[1])], &pc = q[std::size_t(ring[2])];
-  if (0.5 * cross2(pb - pa, pc - pa) <= minArea) return false;
-  out.push_back({ring[0], ring[1], ring[2]});
-  return true;
-}
 
 double median(std::vector<double> v) {
   if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
@@ -79,55 +29,6 @@ double median(std::vector<double> v) {
 }
 
 }  // namespace
-
-Result<Eigen::MatrixX3i> fillHoles(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, int* holes) {
-  const auto loops = mesh::boundaryLoops(F, int(V.rows()));
-  if (loops.empty()) return Error{ErrorCode::BadInput, "the mesh has no boundary (a closed surface is not a sheet)"};
-  const Eigen::MatrixX3d faceN = mesh::faceNormals(V, F);
-  const Eigen::VectorXd faceA = mesh::faceAreas(V, F);
-  std::vector<std::vector<int>> facesOf(std::size_t(V.rows()));
-  std::vector<std::array<int, 3>> added;
-  const double diagonal = mesh::boundingBoxDiagonal(V);
-  for (std::size_t h = 1; h < loops.size(); ++h) {
-    const auto& loop = loops[h];
-    if (facesOf[0].empty() && h == 1) {
-      for (Eigen::Index f = 0; f < F.rows(); ++f) {
-        for (int c = 0; c < 3; ++c) facesOf[std::size_t(F(f, c))].push_back(int(f));
-      }
-    }
-    // The loop's plane: centroid and the area-weighted normal of the faces around it.
-    Eigen::Vector3d centre = Eigen::Vector3d::Zero(), normal = Eigen::Vector3d::Zero();
-    for (int v : loop) {
-      centre += V.row(v).transpose();
-      for (int f : facesOf[std::size_t(v)]) normal += faceA(f) * faceN.row(f).transpose();
-    }
-    centre /= double(loop.size());
-    if (normal.norm() == 0) return Error{ErrorCode::BadInput, "hole " + std::to_string(h) + " has no defined plane"};
-    normal.normalize();
-    const Eigen::Vector3d a = normal.unitOrthogonal(), b = normal.cross(a);
-    // Faces' orientation runs a hole clockwise seen from the front: reversed it is
-    // counter-clockwise, the orientation the fill faces need to match their neighbours.
-    std::vector<int> ring(loop.rbegin(), loop.rend());
-    std::vector<Eigen::Vector2d> q;
-    for (int v : ring) {
-      const Eigen::Vector3d d = V.row(v).transpose() - centre;
-      q.emplace_back(d.dot(a), d.dot(b));
-    }
-    std::vector<std::array<int, 3>> tris;
-    if (!earClip(q, 1e-10 * diagonal * diagonal, tris)) {
-      return Error{ErrorCode::BadInput, "hole " + std::to_string(h) + " (" + std::to_string(loop.size()) +
-                                            " boundary vertices) cannot be closed: its outline folds over itself"};
-    }
-    for (const auto& t : tris) added.push_back({ring[std::size_t(t[0])], ring[std::size_t(t[1])], ring[std::size_t(t[2])]});
-  }
-  Eigen::MatrixX3i out(F.rows() + Eigen::Index(added.size()), 3);
-  out.topRows(F.rows()) = F;
-  for (std::size_t i = 0; i < added.size(); ++i) {
-    out.row(F.rows() + Eigen::Index(i)) << added[i][0], added[i][1], added[i][2];
-  }
-  if (holes != nullptr) *holes = int(loops.size()) - 1;
-  return out;
-}
 
 Status RestoreOptions::Check() const {
   if (auto s = field.Check(); !s) return s;

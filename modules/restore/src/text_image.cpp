@@ -12,7 +12,7 @@
 #include "image_ops.h"
 #include "recto/param/arap.h"
 #include "recto/param/lscm.h"
-#include "recto/restore/restoration.h"
+#include "recto/restore/fill_holes.h"
 
 namespace recto::restore {
 namespace fs = std::filesystem;
@@ -210,7 +210,7 @@ double pitchFromAutocorrelation(const std::vector<double>& ac, int minLag) {
 
 }  // namespace
 
-double dominantTextAngle(const GreyImage& image, const OrientationOptions& options) {
+double textAxisAngle(const GreyImage& image, const OrientationOptions& options) {
   RECTO_CHECK(options.Check().isOk(), "bad orientation options");
   const double tileSize = options.tileSizePx > 0 ? options.tileSizePx : 600.0;
   const double period = options.periodPx > 0 ? options.periodPx : 40.0;
@@ -233,14 +233,22 @@ double dominantTextAngle(const GreyImage& image, const OrientationOptions& optio
     const double s = score(deg * std::numbers::pi / 180.0);
     if (s > bestScore) bestScore = s, best = deg;
   }
-  double angle = best * std::numbers::pi / 180.0;
+  return best * std::numbers::pi / 180.0;
+}
 
-  // Half-turn: the baseline is the sharper edge of a line (every letter stands on it, few
-  // descend), the x-line the softer (ascenders rise above it): going down the page (+r) the
-  // ink drops more steeply at the baseline than it rises at the x-line. (The skewness of the
-  // ink about each line, tried first, turned two of nine synthetic sheets upside down.)
+bool textIsUpsideDown(const GreyImage& image, double angleRad, const OrientationOptions& options) {
+  RECTO_CHECK(options.Check().isOk(), "bad orientation options");
+  const double tileSize = options.tileSizePx > 0 ? options.tileSizePx : 600.0;
+  const double period = options.periodPx > 0 ? options.periodPx : 40.0;
+  int tiles = 0;
+  const auto ink = inkPoints(image, std::max(1, int(period / 40.0)), tileSize, &tiles);
+  const double diag = std::hypot(image.width, image.height);
+  // The baseline is the sharper edge of a line (every letter stands on it, few descend), the
+  // x-line the softer (ascenders rise above it): going down the page (+r) the ink drops more
+  // steeply at the baseline than it rises at the x-line. (The skewness of the ink about each
+  // line, tried first, turned two of nine synthetic sheets upside down.)
   double drop = 0, rise = 0;
-  for (const auto& prof : tileProfiles(ink, tiles, angle, diag)) {
+  for (const auto& prof : tileProfiles(ink, tiles, angleRad, diag)) {
     if (prof.size() < 3) continue;
     const auto sm = smooth(prof, period / 20.0);
     for (std::size_t i = 1; i + 1 < sm.size(); ++i) {
@@ -248,8 +256,12 @@ double dominantTextAngle(const GreyImage& image, const OrientationOptions& optio
       (d < 0 ? drop : rise) += d * d;
     }
   }
-  if (rise > drop) angle += std::numbers::pi;
-  return angle;
+  return rise > drop;
+}
+
+double dominantTextAngle(const GreyImage& image, const OrientationOptions& options) {
+  const double axis = textAxisAngle(image, options);
+  return textIsUpsideDown(image, axis, options) ? axis + std::numbers::pi : axis;
 }
 
 GreyImage rotateImage(const GreyImage& image, double angleRad, Eigen::Matrix<double, 2, 3>* rotation) {
@@ -370,6 +382,23 @@ GreyImage greyOf(const FlatRaster& raster, double backgroundSigmaPx) {
   return flattenBackground(g, backgroundSigmaPx);
 }
 
+// Turns a text image half round in place: uv → −uv, and every pixel array reversed (row-major,
+// so reversal is the half turn), with the origin moved so pixel p' = (W, H) − p shows the same
+// point. Exact, and cheaper than rendering again.
+void turnHalfRound(TextImage& image) {
+  FlatRaster& r = image.raster;
+  image.uv = -image.uv;
+  image.rotationRad += std::numbers::pi;
+  r.originMm = -r.originMm - Eigen::Vector2d(r.width, r.height) / r.pixelsPerMm;
+  for (std::size_t i = 0, j = r.rgba.size() / 4; i + 1 < j; ++i, --j) {
+    std::swap_ranges(r.rgba.begin() + std::ptrdiff_t(4 * i), r.rgba.begin() + std::ptrdiff_t(4 * i + 4),
+                     r.rgba.begin() + std::ptrdiff_t(4 * (j - 1)));
+  }
+  std::reverse(r.face.begin(), r.face.end());
+  std::reverse(image.grey.value.begin(), image.grey.value.end());
+  std::reverse(image.grey.mask.begin(), image.grey.mask.end());
+}
+
 }  // namespace
 
 Result<TextImage> makeTextImage(const mesh::TriangleMesh& mesh, const TextureImage& texture,
@@ -398,25 +427,30 @@ Result<TextImage> makeTextImage(const mesh::TriangleMesh& mesh, const TextureIma
   // front side as written.
   uv.col(1) *= -1.0;
 
-  // Orientation on a coarse render (4 px/mm is plenty to see lines ~10 mm apart).
+  // The text's axis on a coarse render (4 px/mm is plenty to see lines ~10 mm apart); which
+  // way up on the working render, where the letters' edges are sharp enough to tell (on a
+  // reconstruction's softer texture the coarse render's cue is within 1-3 % of a tie).
   const double coarsePpm = std::min(options.pixelsPerMm, 4.0);
   FlatRasterOptions coarse;
   coarse.pixelsPerMm = coarsePpm;
   auto preview = renderFlatRaster(mesh, texture, uv, coarse);
   if (!preview) return preview.error();
   const GreyImage previewGrey = greyOf(*preview, options.backgroundSigmaMm * coarsePpm);
-  OrientationOptions orientation = options.orientation;
-  if (orientation.tileSizePx <= 0) orientation.tileSizePx = 80.0 * coarsePpm;
-  if (orientation.periodPx <= 0) orientation.periodPx = 8.0 * coarsePpm;
-  const double angle = dominantTextAngle(previewGrey, orientation);
+  const auto orientationAt = [&](double ppm) {
+    OrientationOptions o = options.orientation;
+    if (o.tileSizePx <= 0) o.tileSizePx = 80.0 * ppm;
+    if (o.periodPx <= 0) o.periodPx = 8.0 * ppm;
+    return o;
+  };
+  const double axis = textAxisAngle(previewGrey, orientationAt(coarsePpm));
   context.progress(0.3, "text orientation");
   if (context.stopRequested()) return Error{ErrorCode::Cancelled, "making the text image was stopped"};
 
   // Text along (cos θ, sin θ) in the raster (same axes as uv) → rotate uv by −θ.
-  const Eigen::Matrix2d R = Eigen::Rotation2Dd(-angle).toRotationMatrix();
   TextImage out;
+  const Eigen::Matrix2d R = Eigen::Rotation2Dd(-axis).toRotationMatrix();
   out.uv = (uv * R.transpose()).eval();
-  out.rotationRad = angle;
+  out.rotationRad = axis;
   FlatRasterOptions fine;
   fine.pixelsPerMm = options.pixelsPerMm;
   fine.keepFaceMap = true;
@@ -425,6 +459,7 @@ Result<TextImage> makeTextImage(const mesh::TriangleMesh& mesh, const TextureIma
   if (!raster) return raster.error();
   out.raster = std::move(*raster);
   out.grey = greyOf(out.raster, options.backgroundSigmaMm * options.pixelsPerMm);
+  if (textIsUpsideDown(out.grey, 0.0, orientationAt(options.pixelsPerMm))) turnHalfRound(out);
   out.surfaceScale = flatToSurfaceScale(mesh.V, mesh.F, out.uv);
   context.progress(1.0, "text image");
   return out;

@@ -55,8 +55,10 @@ struct FlatRaster {
 };
 
 /// Renders `mesh` (with TC/FTC) textured by `texture` through `uv` (#V×2, mm) with bilinear
-/// texture lookup. BadInput for missing texture coordinates, wrong sizes, non-finite uv or a
-/// raster above maxPixels; Cancelled when stopped.
+/// texture lookup; where the texture is finer than the raster each pixel averages the
+/// lookups over its area inside its face (up to 8×8), so fine strokes are not aliased away.
+/// BadInput for missing texture coordinates, wrong sizes, non-finite uv or a raster above
+/// maxPixels; Cancelled when stopped.
 Result<FlatRaster> renderFlatRaster(const mesh::TriangleMesh& mesh, const TextureImage& texture,
                                     const Eigen::MatrixX2d& uv, const FlatRasterOptions& options = {},
                                     const JobContext& context = JobContext::none());

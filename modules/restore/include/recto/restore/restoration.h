@@ -107,9 +107,4 @@ class Restorer {
   std::unique_ptr<Impl> impl_;
 };
 
-/// Closes every boundary loop of (V, F) except the longest by ear clipping on the loop's
-/// best-fitting plane. The result has V unchanged and F followed by the new faces.
-/// `holes` receives the number of loops closed. BadInput when a loop cannot be triangulated.
-Result<Eigen::MatrixX3i> fillHoles(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, int* holes = nullptr);
-
 }  // namespace recto::restore

@@ -51,11 +51,18 @@ struct OrientationOptions {
   [[nodiscard]] Status Check() const;
 };
 
-/// The text direction of an image: the angle θ (radians, image frame x right, y down) such
-/// that the writing runs along (cos θ, sin θ), left to right and upright (the half-turn
-/// ambiguity of the profile is resolved by the ascender/descender asymmetry: Latin writing
-/// has more ascenders than descenders, so the ink drops more sharply at the baseline than it
-/// rises at the x-line).
+/// The axis of the writing in an image: the angle θ in [−π/2, π/2) (radians, image frame x
+/// right, y down) such that the lines run along ±(cos θ, sin θ).
+double textAxisAngle(const GreyImage& image, const OrientationOptions& options = {});
+
+/// Whether writing along (cos θ, sin θ) stands upside down: Latin writing has more ascenders
+/// than descenders, so down the page the ink drops more sharply at the baseline than it rises
+/// at the x-line. Needs letters a few pixels tall with sharp edges (at 10 px/mm the cue clears
+/// a tie by 5-11 % on synthetic pages and reconstructions; at 4 px/mm by 1-3 %).
+bool textIsUpsideDown(const GreyImage& image, double angleRad, const OrientationOptions& options = {});
+
+/// The text direction of an image: the angle θ such that the writing runs along
+/// (cos θ, sin θ), left to right and upright (textAxisAngle, then textIsUpsideDown).
 double dominantTextAngle(const GreyImage& image, const OrientationOptions& options = {});
 
 /// Rotates an image by −θ about its centre into a new canvas that holds all of it, so text
