@@ -95,7 +95,9 @@ int samplesPerSide(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eig
   const Eigen::Matrix2d J = T * P.inverse();  // texels per pixel, column k along pixel axis k
   const double stretch = std::max(J.col(0).norm(), J.col(1).norm());
   if (!std::isfinite(stretch)) return 1;
-  return std::clamp(int(std::ceil(stretch - 1e-6)), 1, 8);
+  // Up to a quarter texel more per pixel aliases too little to pay four lookups a pixel (a
+  // restored page is mostly rendered at about its texture's density).
+  return std::clamp(int(std::ceil(stretch - 0.25)), 1, 8);
 }
 
 }  // namespace
