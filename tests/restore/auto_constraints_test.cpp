@@ -82,9 +82,11 @@ std::unique_ptr<Folio> makeFolio(synth::Preset preset, std::uint64_t seed) {
 
 Eigen::Vector2d truePage(const Folio& folio, const SurfacePoint& p) { return flatPosition(p, folio.sheet.F, folio.flat); }
 
-// y of a true baseline at x (NaN outside it).
-double baselineY(const std::vector<Eigen::Vector2d>& line, double x) {
-  if (x < line.front().x() || x > line.back().x()) return std::nan("");
+// y of a true baseline at x (NaN outside it); within `reach` mm past its ends, the y of the
+// nearer end (the row goes on: a traced line may run past the last letter, or under a drop cap).
+double baselineY(const std::vector<Eigen::Vector2d>& line, double x, double reach = 0) {
+  if (x < line.front().x()) return x >= line.front().x() - reach ? line.front().y() : std::nan("");
+  if (x > line.back().x()) return x <= line.back().x() + reach ? line.back().y() : std::nan("");
   for (std::size_t i = 0; i + 1 < line.size(); ++i) {
     if (x <= line[i + 1].x()) {
       const double t = (x - line[i].x()) / std::max(1e-12, line[i + 1].x() - line[i].x());
@@ -94,12 +96,12 @@ double baselineY(const std::vector<Eigen::Vector2d>& line, double x) {
   return line.back().y();
 }
 
-// Nearest true baseline (index, |Δy|) of a page point.
-std::pair<int, double> nearestBaseline(const Folio& folio, const Eigen::Vector2d& q) {
+// Nearest true baseline (index, |Δy|) of a page point, rows continued `reach` mm past their ends.
+std::pair<int, double> nearestBaseline(const Folio& folio, const Eigen::Vector2d& q, double reach = 0) {
   int best = -1;
   double d = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < folio.baselines.size(); ++i) {
-    const double y = baselineY(folio.baselines[i], q.x());
+    const double y = baselineY(folio.baselines[i], q.x(), reach);
     if (std::isfinite(y) && std::abs(y - q.y()) < d) d = std::abs(y - q.y()), best = int(i);
   }
   return {best, d};
@@ -153,11 +155,13 @@ void checkLines(synth::Preset preset) {
   // Page-x extent of each true line covered by traced points assigned to it.
   std::vector<std::vector<double>> covered(folio.baselines.size());
   int jumping = 0;
+  // A point past a line's end is still on its row (a drop cap is about 3 x-heights wide).
+  const double reach = 3.5 * xh;
   for (const TextLine& line : lines) {
     std::map<int, int> votes;
     std::vector<std::pair<int, double>> near;
     for (const auto& p : line.points) {
-      near.push_back(nearestBaseline(folio, truePage(folio, p)));
+      near.push_back(nearestBaseline(folio, truePage(folio, p), reach));
       ++votes[near.back().first];
     }
     const int owner = std::max_element(votes.begin(), votes.end(), [](auto& a, auto& b) { return a.second < b.second; })->first;
@@ -165,19 +169,21 @@ void checkLines(synth::Preset preset) {
     double signedSum = 0;
     for (std::size_t i = 0; i < line.points.size(); ++i) {
       const Eigen::Vector2d q = truePage(folio, line.points[i]);
-      const double y = owner >= 0 ? baselineY(folio.baselines[std::size_t(owner)], q.x()) : std::nan("");
+      const double y = owner >= 0 ? baselineY(folio.baselines[std::size_t(owner)], q.x(), reach) : std::nan("");
       if (std::isfinite(y)) signedSum += q.y() - y;
       if (!std::isfinite(y) || std::abs(y - q.y()) > 0.3 * xh) {
         ++off;
         continue;
       }
-      covered[std::size_t(owner)].push_back(q.x());
+      if (std::isfinite(baselineY(folio.baselines[std::size_t(owner)], q.x()))) covered[std::size_t(owner)].push_back(q.x());
     }
-    // A point or two at a line's ragged end may sit past the true line's end.
+    // A point or two may stray (a descender's tail, a stain at the line's end).
     if (off > std::max(2, int(line.points.size() / 20))) {
       ++jumping;
+      const Eigen::Vector2d first = truePage(folio, line.points.front()), last = truePage(folio, line.points.back());
       ADD_FAILURE() << line.id << ": " << off << " of " << line.points.size() << " points off true baseline " << owner
-                    << " (mean page y − true y " << signedSum / double(line.points.size()) << " mm)";
+                    << " (mean page y − true y " << signedSum / double(line.points.size()) << " mm; page ("
+                    << first.transpose() << ") to (" << last.transpose() << ") mm)";
     }
   }
   EXPECT_EQ(jumping, 0);
