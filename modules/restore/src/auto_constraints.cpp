@@ -44,10 +44,12 @@ Status addMargins(const mesh::TriangleMesh& mesh, const MarginOptions& options, 
     ends.push_back(e.end ? out.image.surfacePoint(mesh.F, *e.end) : std::nullopt);
   }
   if (out.constraints.lines.empty()) return {};
-  auto restorer = Restorer::create(mesh.V, mesh.F);
-  if (!restorer || !restorer->setConstraints(out.constraints)) return {};
+  auto created = Restorer::create(mesh.V, mesh.F);
+  if (!created || !created->setConstraints(out.constraints)) return {};
+  auto restorer = std::make_shared<Restorer>(std::move(created).value());
   auto first = restorer->solve(context);
   if (!first) return first.error().code == ErrorCode::Cancelled ? Status(first.error()) : Status{};
+  out.restorer = restorer;
   const double xh = first->report.restoredXHeightMm;
   if (!(xh > 0)) return {};
   for (const auto& [side, name] : {std::pair{&starts, "auto-margin-start"}, std::pair{&ends, "auto-margin-end"}}) {

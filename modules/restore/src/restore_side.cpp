@@ -92,15 +92,22 @@ Result<RestoreSideResult> restoreTexturedMesh(const fs::path& meshPath, const fs
   if (!texture) return texture.error();
 
   ConstraintSet constraints = options.constraints.value_or(ConstraintSet{});
+  // The automatic mode's first restoration (for the margins) has closed the holes and analysed
+  // the field of this mesh; the solve below starts from it.
+  std::shared_ptr<Restorer> restorer;
   if (options.automatic) {
-    auto detected = detectConstraints(*mesh, *texture, options.detection, context.slice(0.0, 0.4));
+    auto detected = detectConstraintsDetailed(*mesh, *texture, options.detection, context.slice(0.0, 0.4));
     if (!detected) return detected.error();
-    merge(constraints, *detected);
+    merge(constraints, detected->constraints);
+    restorer = std::move(detected->restorer);
   }
   if (options.nominalXHeightMm) constraints.nominalXHeightMm = *options.nominalXHeightMm;
 
-  auto restorer = Restorer::create(mesh->V, mesh->F);
-  if (!restorer) return restorer.error();
+  if (!restorer) {
+    auto created = Restorer::create(mesh->V, mesh->F);
+    if (!created) return created.error();
+    restorer = std::make_shared<Restorer>(std::move(created).value());
+  }
   if (auto s = restorer->setConstraints(constraints); !s) return s.error();
   auto restored = restorer->solve(context.slice(0.4, 0.8));
   if (!restored) return restored.error();

@@ -13,6 +13,7 @@
 ///  - Vertical: the margins (margins.h), from where the lines' ink begins and ends, chained in
 ///    a first restoration with the lines and scales above; the constraints are then those of
 ///    the second.
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,7 @@
 #include "recto/restore/flat_raster.h"
 #include "recto/restore/letter_size.h"
 #include "recto/restore/margins.h"
+#include "recto/restore/restoration.h"
 #include "recto/restore/text_image.h"
 
 namespace recto::restore {
@@ -51,6 +53,10 @@ struct AutoConstraintDetails {
   LetterTemplate letter;                  ///< the template used
   std::vector<LetterDetection> letters;   ///< as the Letter samples, in order
   std::vector<LineInkEnds> lineEnds;      ///< per baseline, in text-image pixels (with findMargins)
+  /// The Restorer of the margins' first restoration (default RestoreOptions; holes closed, field
+  /// analysed, its solution kept), so the caller's solve with all the constraints starts warm
+  /// instead of building another; null when no first restoration ran.
+  std::shared_ptr<Restorer> restorer;
 };
 
 /// The whole automatic mode with its intermediate results. BadInput when the mesh cannot be
