@@ -7,5 +7,5 @@ recto_target_defaults(bench_dense)
 # Issue 5's accuracy figures for a finished run against its synthetic folio's truth.
 add_executable(bench_reconstruct_eval reconstruct_eval.cpp)
 target_include_directories(bench_reconstruct_eval PRIVATE ${PROJECT_SOURCE_DIR}/tests/reconstruct)
-target_link_libraries(bench_reconstruct_eval PRIVATE recto::reconstruct recto::quality recto::restore)
+target_link_libraries(bench_reconstruct_eval PRIVATE recto::reconstruct recto::quality recto::restore OpenImageIO::OpenImageIO)
 recto_target_defaults(bench_reconstruct_eval)

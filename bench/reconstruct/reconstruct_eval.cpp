@@ -8,11 +8,13 @@
 // vertices and correlated with the true page over the text block.
 // Usage: bench_reconstruct_eval RUN_DIR FOLIO_DIR
 #include <Eigen/Geometry>
+#include <OpenImageIO/imageio.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <string>
@@ -21,6 +23,7 @@
 #include "dense_truth.h"
 #include "recto/core/memory_tuning.h"
 #include "recto/mesh/mesh_io.h"
+#include "recto/mesh/topology.h"
 #include "recto/mesh/triangle_mesh.h"
 #include "recto/quality/effective_dpi.h"
 #include "recto/reconstruct/camera_sampling.h"
@@ -202,12 +205,49 @@ int textureAgainstPage(const fs::path& run, const fs::path& folio, const Eigen::
   return 0;
 }
 
+// The true sheet on its page (flat_x, flat_y; 2 px/mm): parchment grey, red where a face's
+// vertices are all farther than 1 mm from the result.
+Status writeMissedMap(const fs::path& path, const mesh::TriangleMesh& sheet, const std::vector<bool>& missed) {
+  const Eigen::VectorXd &fx = sheet.vertexScalars.at("flat_x"), &fy = sheet.vertexScalars.at("flat_y");
+  const double ppm = 2.0;
+  const int w = int(std::ceil(fx.maxCoeff() * ppm)) + 2, h = int(std::ceil(fy.maxCoeff() * ppm)) + 2;
+  std::vector<std::uint8_t> rgb(std::size_t(w) * h * 3, 255);
+  for (Eigen::Index f = 0; f < sheet.F.rows(); ++f) {
+    Eigen::Vector2d p[3];
+    bool all = true;
+    for (int k = 0; k < 3; ++k) {
+      p[k] = Eigen::Vector2d(fx(sheet.F(f, k)), fy(sheet.F(f, k))) * ppm;
+      all = all && missed[std::size_t(sheet.F(f, k))];
+    }
+    const std::uint8_t colour[3] = {std::uint8_t(all ? 220 : 170), std::uint8_t(all ? 30 : 170), std::uint8_t(all ? 30 : 170)};
+    const double det = (p[1] - p[0]).x() * (p[2] - p[0]).y() - (p[2] - p[0]).x() * (p[1] - p[0]).y();
+    if (std::abs(det) < 1e-12) continue;
+    const int x0 = std::max(0, int(std::min({p[0].x(), p[1].x(), p[2].x()}))), x1 = std::min(w - 1, int(std::max({p[0].x(), p[1].x(), p[2].x()})) + 1);
+    const int y0 = std::max(0, int(std::min({p[0].y(), p[1].y(), p[2].y()}))), y1 = std::min(h - 1, int(std::max({p[0].y(), p[1].y(), p[2].y()})) + 1);
+    for (int y = y0; y <= y1; ++y) {
+      for (int x = x0; x <= x1; ++x) {
+        const Eigen::Vector2d q(x + 0.5, y + 0.5);
+        const double a = ((p[1] - q).x() * (p[2] - q).y() - (p[2] - q).x() * (p[1] - q).y()) / det;
+        const double b = ((p[2] - q).x() * (p[0] - q).y() - (p[0] - q).x() * (p[2] - q).y()) / det;
+        if (a < 0 || b < 0 || a + b > 1) continue;
+        for (int c = 0; c < 3; ++c) rgb[(std::size_t(y) * w + x) * 3 + c] = colour[c];
+      }
+    }
+  }
+  auto out = OIIO::ImageOutput::create(path.string());
+  if (!out || !out->open(path.string(), OIIO::ImageSpec(w, h, 3, OIIO::TypeDesc::UINT8)) ||
+      !out->write_image(OIIO::TypeDesc::UINT8, rgb.data()) || !out->close()) {
+    return Error{ErrorCode::Io, path.string() + ": cannot write the map"};
+  }
+  return {};
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   recto::keepFreedMemoryForReuse();  // as the product's mains do: timings match the tools
   if (argc < 3) {
-    std::fprintf(stderr, "usage: bench_reconstruct_eval RUN_DIR FOLIO_DIR\n");
+    std::fprintf(stderr, "usage: bench_reconstruct_eval RUN_DIR FOLIO_DIR [MISSED.png]\n");
     return 2;
   }
   const fs::path run = argv[1], folio = argv[2];
@@ -215,8 +255,10 @@ int main(int argc, char** argv) {
   auto truth = reconstruct::readColmapModel(folio / "truth");
   auto sheet = mesh::readMesh(run / "mesh" / "sheet.ply");
   auto trueSheet = mesh::readPly(folio / "truth" / "mesh.ply");
-  if (!ours || !truth || !sheet || !trueSheet) {
-    std::fprintf(stderr, "bench_reconstruct_eval: cannot read the run or the truth\n");
+  for (const Error* e : {ours ? nullptr : &ours.error(), truth ? nullptr : &truth.error(),
+                         sheet ? nullptr : &sheet.error(), trueSheet ? nullptr : &trueSheet.error()}) {
+    if (e == nullptr) continue;
+    std::fprintf(stderr, "bench_reconstruct_eval: %s\n", e->message.c_str());
     return 2;
   }
   std::map<std::string, Eigen::Vector3d> trueCentres;
@@ -340,6 +382,45 @@ int main(int argc, char** argv) {
               reconstruct::test::quantile(d, 0.95));
   std::printf("vertices farther than 10 mm from the true sheet: %d\n", far);
   std::printf("true sheet area within 1 mm of the result: %.1f %%\n", 100.0 * within / area);
+
+  // Where the missing area lies: how many true cameras see it (multi-view stereo needs two),
+  // and how near the true outline it is (burnt edges go with the table's trim).
+  auto trueSeen = reconstruct::seeSheet(trueSheet->V, trueSheet->F, truth->cameras, {}, JobContext::none());
+  if (trueSeen) {
+    std::vector<bool> missedVertex(std::size_t(trueSheet->V.rows()));
+    std::vector<int> outline;
+    for (const auto& loop : mesh::boundaryLoops(trueSheet->F, int(trueSheet->V.rows()))) {
+      outline.insert(outline.end(), loop.begin(), loop.end());
+    }
+    double seenTwice = 0, seenTwiceWithin = 0, missed = 0, missedByViews[3] = {0, 0, 0}, missedNearEdge = 0;
+    for (Eigen::Index v = 0; v < trueSheet->V.rows(); ++v) {
+      int views = 0;
+      for (std::size_t c = 0; c < truth->cameras.size(); ++c) views += trueSeen->visibility.sees(c, v) ? 1 : 0;
+      const bool near = toOurs.distance(trueSheet->V.row(v).transpose()) <= 1.0;
+      if (views >= 2) {
+        seenTwice += areas(v);
+        if (near) seenTwiceWithin += areas(v);
+      }
+      if (near) continue;
+      missedVertex[std::size_t(v)] = true;
+      missed += areas(v);
+      missedByViews[std::min(views, 2)] += areas(v);
+      double edge = std::numeric_limits<double>::infinity();
+      for (int b : outline) edge = std::min(edge, (trueSheet->V.row(b) - trueSheet->V.row(v)).norm());
+      if (edge <= 5.0) missedNearEdge += areas(v);
+    }
+    std::printf("true sheet area seen by >= 2 true cameras: %.1f %%, of it within 1 mm of the result: %.1f %%\n",
+                100.0 * seenTwice / area, 100.0 * seenTwiceWithin / std::max(seenTwice, 1e-12));
+    std::printf("area farther than 1 mm (%.1f %% of the sheet): %.1f %% seen by >= 2 true cameras, %.1f %% by one, "
+                "%.1f %% by none; %.1f %% within 5 mm of the sheet's outline\n",
+                100.0 * missed / area, 100.0 * missedByViews[2] / std::max(missed, 1e-12),
+                100.0 * missedByViews[1] / std::max(missed, 1e-12), 100.0 * missedByViews[0] / std::max(missed, 1e-12),
+                100.0 * missedNearEdge / std::max(missed, 1e-12));
+    if (argc > 3 && trueSheet->vertexScalars.count("flat_x") != 0) {
+      if (auto s = writeMissedMap(argv[3], *trueSheet, missedVertex); !s) std::fprintf(stderr, "%s\n", s.error().message.c_str());
+      else std::printf("missed area on the page: %s (red: farther than 1 mm from the result)\n", argv[3]);
+    }
+  }
 
   // Issue 6: the reconstruction's DPI and anisotropy (its own cameras, each vertex's
   // most-weighted camera, as `recto-cli quality` computes them) against the analytic values of
