@@ -12,12 +12,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <limits>
 #include <map>
 #include <numeric>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "dense_truth.h"
@@ -388,6 +390,7 @@ int main(int argc, char** argv) {
   auto trueSeen = reconstruct::seeSheet(trueSheet->V, trueSheet->F, truth->cameras, {}, JobContext::none());
   if (trueSeen) {
     std::vector<bool> missedVertex(std::size_t(trueSheet->V.rows()));
+    std::vector<double> missedGap;  // their distance to the result, mm (10: none within 10 mm)
     std::vector<int> outline;
     for (const auto& loop : mesh::boundaryLoops(trueSheet->F, int(trueSheet->V.rows()))) {
       outline.insert(outline.end(), loop.begin(), loop.end());
@@ -396,26 +399,58 @@ int main(int argc, char** argv) {
     for (Eigen::Index v = 0; v < trueSheet->V.rows(); ++v) {
       int views = 0;
       for (std::size_t c = 0; c < truth->cameras.size(); ++c) views += trueSeen->visibility.sees(c, v) ? 1 : 0;
-      const bool near = toOurs.distance(trueSheet->V.row(v).transpose()) <= 1.0;
+      const double gap = toOurs.distance(trueSheet->V.row(v).transpose());
+      const bool near = gap <= 1.0;
       if (views >= 2) {
         seenTwice += areas(v);
         if (near) seenTwiceWithin += areas(v);
       }
       if (near) continue;
       missedVertex[std::size_t(v)] = true;
+      missedGap.push_back(std::min(gap, 10.0));
       missed += areas(v);
       missedByViews[std::min(views, 2)] += areas(v);
       double edge = std::numeric_limits<double>::infinity();
       for (int b : outline) edge = std::min(edge, (trueSheet->V.row(b) - trueSheet->V.row(v)).norm());
       if (edge <= 5.0) missedNearEdge += areas(v);
     }
+    // Is the missed area in the run's dense cloud (then meshing or clean-up lost it)?
+    if (auto cloud = mesh::readPly(run / "dense" / "fused.ply"); cloud && cloud->V.rows() > 0) {
+      std::unordered_map<std::int64_t, std::vector<Eigen::Vector3d>> cells;
+      const auto key = [](const Eigen::Vector3d& p) {
+        const auto c = [](double x) { return std::int64_t(std::floor(x)) + (1 << 20); };
+        return (c(p.x()) << 42) | (c(p.y()) << 21) | c(p.z());
+      };
+      for (Eigen::Index i = 0; i < cloud->V.rows(); ++i) {
+        const Eigen::Vector3d q = aligned.block<3, 3>(0, 0) * cloud->V.row(i).transpose() + aligned.block<3, 1>(0, 3);
+        cells[key(q)].push_back(q);
+      }
+      double inCloud = 0;
+      for (Eigen::Index v = 0; v < trueSheet->V.rows(); ++v) {
+        if (!missedVertex[std::size_t(v)]) continue;
+        const Eigen::Vector3d p = trueSheet->V.row(v).transpose();
+        bool found = false;
+        for (int dx = -1; dx <= 1 && !found; ++dx)
+          for (int dy = -1; dy <= 1 && !found; ++dy)
+            for (int dz = -1; dz <= 1 && !found; ++dz) {
+              const auto it = cells.find(key(p + Eigen::Vector3d(dx, dy, dz)));
+              if (it == cells.end()) continue;
+              for (const auto& q : it->second) found = found || (q - p).norm() <= 1.0;
+            }
+        if (found) inCloud += areas(v);
+      }
+      std::printf("of the area farther than 1 mm, %.1f %% has a dense point (dense/fused.ply) within 1 mm\n",
+                  100.0 * inCloud / std::max(missed, 1e-12));
+    }
     std::printf("true sheet area seen by >= 2 true cameras: %.1f %%, of it within 1 mm of the result: %.1f %%\n",
                 100.0 * seenTwice / area, 100.0 * seenTwiceWithin / std::max(seenTwice, 1e-12));
     std::printf("area farther than 1 mm (%.1f %% of the sheet): %.1f %% seen by >= 2 true cameras, %.1f %% by one, "
-                "%.1f %% by none; %.1f %% within 5 mm of the sheet's outline\n",
+                "%.1f %% by none; %.1f %% within 5 mm of the sheet's outline; its distance to the result median "
+                "%.2f mm, 90th %.2f mm\n",
                 100.0 * missed / area, 100.0 * missedByViews[2] / std::max(missed, 1e-12),
                 100.0 * missedByViews[1] / std::max(missed, 1e-12), 100.0 * missedByViews[0] / std::max(missed, 1e-12),
-                100.0 * missedNearEdge / std::max(missed, 1e-12));
+                100.0 * missedNearEdge / std::max(missed, 1e-12), reconstruct::test::quantile(missedGap, 0.5),
+                reconstruct::test::quantile(missedGap, 0.9));
     if (argc > 3 && trueSheet->vertexScalars.count("flat_x") != 0) {
       if (auto s = writeMissedMap(argv[3], *trueSheet, missedVertex); !s) std::fprintf(stderr, "%s\n", s.error().message.c_str());
       else std::printf("missed area on the page: %s (red: farther than 1 mm from the result)\n", argv[3]);
