@@ -133,8 +133,9 @@ bool triangulateOutline(const std::vector<Eigen::Vector3d>& p, const std::vector
 Result<Eigen::MatrixX3i> fillHoles(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, int* holes) {
   const auto loops = mesh::boundaryLoops(F, int(V.rows()));
   if (loops.empty()) return Error{ErrorCode::BadInput, "the mesh has no boundary (a closed surface is not a sheet)"};
-  // The outline triangulation is cubic in the loop's length; a longer hole is not a gap to close.
-  constexpr std::size_t kMaxOutline = 1500;
+  // The outline triangulation is cubic in time and quadratic in memory in the loop's length
+  // (600 vertices: 16 MB); a longer hole whose outline folds is not a gap to close.
+  constexpr std::size_t kMaxOutline = 600;
   const Eigen::MatrixX3d faceN = mesh::faceNormals(V, F);
   const Eigen::VectorXd faceA = mesh::faceAreas(V, F);
   std::vector<std::vector<int>> facesOf(std::size_t(V.rows()));
