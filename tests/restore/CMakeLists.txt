@@ -14,8 +14,8 @@ if(TARGET recto_synth)
   set_property(TEST restore_auto_constraints_test APPEND PROPERTY ENVIRONMENT "GTEST_FILTER=*TemplateRoundTrip*:*TextImageStandsUpright*")
   # The detectors' accuracy against the truth (issue 7's targets). Not all pass yet (the shrunk
   # folio's letters are noisy one by one, one margin of the crumpled one runs along 12 of the 15
-  # lines asked, the semi-automatic trace strays there, and the real curled page gives two
-  # overlapping pieces of one row), so they run with the "slow" label, not in CI.
+  # lines asked, the semi-automatic trace strays there), so they run with the "slow" label, not
+  # in CI.
   add_test(NAME restore_auto_constraints_accuracy_slow COMMAND restore_auto_constraints_test
            --gtest_filter=-*TemplateRoundTrip*:*TextImageStandsUpright*)
   set_tests_properties(restore_auto_constraints_accuracy_slow PROPERTIES TIMEOUT 1800 LABELS "restore;slow"

@@ -331,6 +331,11 @@ Result<std::vector<TracedBaseline>> BaselineTracer::traceAll(const JobContext& c
       for (const auto& p : piece.points) sum += -response(int(std::floor(p.x())), int(std::floor(p.y())));
       piece.meanResponse = sum / double(piece.points.size());
       if (piece.meanResponse < options_.evidence) continue;
+      // A trace that doubled back along a line already held (its own, or one found before) is
+      // a copy of it, not another line.
+      const auto held = std::count_if(piece.points.begin(), piece.points.end(),
+                                      [&](const Eigen::Vector2d& p) { return isOccupied(p.x(), p.y()); });
+      if (2 * held > std::ptrdiff_t(piece.points.size())) continue;
       // Mark the rows this line holds, per pixel column.
       for (std::size_t i = 0; i + 1 < piece.points.size(); ++i) {
         const Eigen::Vector2d a = piece.points[i], b = piece.points[i + 1];
