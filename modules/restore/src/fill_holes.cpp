@@ -144,6 +144,7 @@ Result<Eigen::MatrixX3i> fillHoles(const Eigen::MatrixX3d& V, const Eigen::Matri
       for (int c = 0; c < 3; ++c) facesOf[std::size_t(F(f, c))].push_back(int(f));
     }
   }
+  const auto faceHas = [&](int f, int v) { return F(f, 0) == v || F(f, 1) == v || F(f, 2) == v; };
   std::vector<std::array<int, 3>> added;
   const double diagonal = mesh::boundingBoxDiagonal(V);
   const double minArea = 1e-10 * diagonal * diagonal;
@@ -180,13 +181,13 @@ Result<Eigen::MatrixX3i> fillHoles(const Eigen::MatrixX3d& V, const Eigen::Matri
         // The one face with the boundary edge ring[i] → ring[i+1].
         const int u = ring[i], w = ring[(i + 1) % n];
         for (int f : facesOf[std::size_t(u)]) {
-          if (F(f, 0) == w || F(f, 1) == w || F(f, 2) == w) outside[i] = faceN.row(f).transpose();
+          if (faceHas(f, w)) outside[i] = faceN.row(f).transpose();
         }
       }
       const auto hasEdge = [&](int i, int j) {
         const int u = ring[std::size_t(i)], w = ring[std::size_t(j)];
         return std::any_of(facesOf[std::size_t(u)].begin(), facesOf[std::size_t(u)].end(),
-                           [&](int f) { return F(f, 0) == w || F(f, 1) == w || F(f, 2) == w; });
+                           [&](int f) { return faceHas(f, w); });
       };
       closed = triangulateOutline(p, outside, hasEdge, minArea, tris);
     }

@@ -82,17 +82,10 @@ std::optional<Eigen::Vector3d> barycentric2d(const Eigen::Vector2d& a, const Eig
 }
 
 // Samples per pixel side so that neighbouring samples lie at most about a texel apart: the
-// texture's stretch over the pixel grid, from the face's pixel → texel map (at most 8).
-int samplesPerSide(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
-                   const Eigen::Vector2d& ta, const Eigen::Vector2d& tb, const Eigen::Vector2d& tc,
-                   const TextureImage& texture) {
-  Eigen::Matrix2d P, T;
-  P << b - a, c - a;
-  T << tb - ta, tc - ta;
-  T.row(0) *= texture.width;
-  T.row(1) *= texture.height;
-  if (std::abs(P.determinant()) < 1e-12) return 1;
-  const Eigen::Matrix2d J = T * P.inverse();  // texels per pixel, column k along pixel axis k
+// texture's stretch over the pixel grid (at most 8). B maps a pixel offset from the face's
+// first corner to the barycentric weights of its other two; T holds their texel offsets.
+int samplesPerSide(const Eigen::Matrix2d& B, const Eigen::Matrix2d& T) {
+  const Eigen::Matrix2d J = T * B;  // texels per pixel, column k along pixel axis k
   const double stretch = std::max(J.col(0).norm(), J.col(1).norm());
   if (!std::isfinite(stretch)) return 1;
   // Up to a quarter texel more per pixel aliases too little to pay four lookups a pixel (a
@@ -152,13 +145,16 @@ Result<FlatRaster> renderFlatRaster(const mesh::TriangleMesh& mesh, const Textur
     const int y1 = std::min(raster.height - 1, int(std::ceil(std::max({a.y(), b.y(), c.y()}) - 0.5)));
     const Eigen::Vector2d ta = mesh.TC.row(mesh.FTC(f, 0)).transpose(), tb = mesh.TC.row(mesh.FTC(f, 1)).transpose(),
                           tc = mesh.TC.row(mesh.FTC(f, 2)).transpose();
+    // Barycentric weights (of b and c) are affine in the pixel position q: B (q − a).
+    Eigen::Matrix2d P, T;
+    P << b - a, c - a;
+    T << tb - ta, tc - ta;
+    T.row(0) *= texture.width;
+    T.row(1) *= texture.height;
+    const Eigen::Matrix2d B = std::abs(P.determinant()) > 1e-12 ? Eigen::Matrix2d(P.inverse()) : Eigen::Matrix2d::Zero();
     // Where the texture is finer than the raster, a pixel averages n×n samples over its own
     // area (a box filter): one bilinear lookup per pixel would alias fine strokes away.
-    const int n = samplesPerSide(a, b, c, ta, tb, tc, texture);
-    // Barycentric weights (of b and c) are affine in the pixel position q: B (q − a).
-    Eigen::Matrix2d P;
-    P << b - a, c - a;
-    const Eigen::Matrix2d B = std::abs(P.determinant()) > 1e-300 ? Eigen::Matrix2d(P.inverse()) : Eigen::Matrix2d::Zero();
+    const int n = samplesPerSide(B, T);
     for (int y = y0; y <= y1; ++y) {
       for (int x = x0; x <= x1; ++x) {
         const auto weights = barycentric2d(a, b, c, Eigen::Vector2d(x + 0.5, y + 0.5));
@@ -168,12 +164,10 @@ Result<FlatRaster> renderFlatRaster(const mesh::TriangleMesh& mesh, const Textur
         if (face[p] >= 0) continue;
         face[p] = std::int32_t(f);
         std::uint8_t* out = &raster.rgba[p * 4];
-        const Eigen::Vector2d centre = (*weights)(0) * ta + (*weights)(1) * tb + (*weights)(2) * tc;
-        sampleTexture(texture, centre.x(), centre.y(), out);
+        int count = 0;
         if (n > 1) {
           // Only samples inside the face: beyond it an atlas holds other charts.
           double sum[3] = {0, 0, 0};
-          int count = 0;
           for (int j = 0; j < n; ++j) {
             for (int i = 0; i < n; ++i) {
               const Eigen::Vector2d bw = B * (Eigen::Vector2d(x + (i + 0.5) / n, y + (j + 0.5) / n) - a);
@@ -186,6 +180,10 @@ Result<FlatRaster> renderFlatRaster(const mesh::TriangleMesh& mesh, const Textur
           if (count > 0) {
             for (int k = 0; k < 3; ++k) out[k] = std::uint8_t(std::lround(sum[k] / count));
           }
+        }
+        if (count == 0) {
+          const Eigen::Vector2d centre = (*weights)(0) * ta + (*weights)(1) * tb + (*weights)(2) * tc;
+          sampleTexture(texture, centre.x(), centre.y(), out);
         }
         out[3] = 255;
       }

@@ -259,11 +259,6 @@ bool textIsUpsideDown(const GreyImage& image, double angleRad, const Orientation
   return rise > drop;
 }
 
-double dominantTextAngle(const GreyImage& image, const OrientationOptions& options) {
-  const double axis = textAxisAngle(image, options);
-  return textIsUpsideDown(image, axis, options) ? axis + std::numbers::pi : axis;
-}
-
 GreyImage rotateImage(const GreyImage& image, double angleRad, Eigen::Matrix<double, 2, 3>* rotation) {
   const double c = std::cos(angleRad), s = std::sin(angleRad);
   const double w = std::abs(c) * image.width + std::abs(s) * image.height;

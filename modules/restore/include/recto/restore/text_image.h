@@ -61,10 +61,6 @@ double textAxisAngle(const GreyImage& image, const OrientationOptions& options =
 /// a tie by 5-11 % on synthetic pages and reconstructions; at 4 px/mm by 1-3 %).
 bool textIsUpsideDown(const GreyImage& image, double angleRad, const OrientationOptions& options = {});
 
-/// The text direction of an image: the angle θ such that the writing runs along
-/// (cos θ, sin θ), left to right and upright (textAxisAngle, then textIsUpsideDown).
-double dominantTextAngle(const GreyImage& image, const OrientationOptions& options = {});
-
 /// Rotates an image by −θ about its centre into a new canvas that holds all of it, so text
 /// at angle θ becomes horizontal. `rotation` returns the 2×3 affine map from output pixels to
 /// input pixels. Invalid (mask 0) outside the source.
