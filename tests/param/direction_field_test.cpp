@@ -1,6 +1,8 @@
 // Direction fields: a constant field on a plane, and parallel transport across a bent strip.
 #include <gtest/gtest.h>
 
+#include <utility>
+
 #include "recto/param/direction_field.h"
 #include "sheet_meshes.h"
 
@@ -29,9 +31,12 @@ TEST(DirectionField, RotatesConsistentlyAcrossABentStrip) {
     const double x = strip.V(v, 0);
     strip.V.row(v) << R * std::sin(x / R), strip.V(v, 1), R * (1 - std::cos(x / R));
   }
-  for (int symmetry : {1, 2}) {
+  // Both orderings of the factorization: the editor's nested dissection must give the same field.
+  for (const auto& [symmetry, ordering] : {std::pair{1, FactorOrdering::MinimumDegree}, std::pair{2, FactorOrdering::MinimumDegree},
+                                           std::pair{1, FactorOrdering::NestedDissection}}) {
     DirectionFieldOptions options;
     options.symmetry = symmetry;
+    options.ordering = ordering;
     // One constraint at the start, along the strip: the field must follow the bend.
     Eigen::MatrixX3d dirs(1, 3);
     dirs << 1, 0, 0;
@@ -45,7 +50,7 @@ TEST(DirectionField, RotatesConsistentlyAcrossABentStrip) {
       const double c = r->directions.row(f).dot(tangent);
       worst = std::max(worst, 1 - (symmetry == 2 ? std::abs(c) : c));
     }
-    EXPECT_LT(worst, 1e-3) << "symmetry " << symmetry;  // faces' own tangent vs the centroid's: O(h/R)²
+    EXPECT_LT(worst, 1e-3) << "symmetry " << symmetry << ", ordering " << int(ordering);  // faces' own tangent vs the centroid's: O(h/R)²
     EXPECT_LT(r->report.residual, 1e-10);
   }
 }

@@ -52,6 +52,7 @@ struct DirectionFieldSolver::Impl {
 
 DirectionFieldSolver::DirectionFieldSolver(DirectionFieldOptions options) : impl_(std::make_unique<Impl>()) {
   impl_->options = options;
+  impl_->chol = detail::ComplexSparseCholesky(options.ordering);
 }
 DirectionFieldSolver::~DirectionFieldSolver() = default;
 DirectionFieldSolver::DirectionFieldSolver(DirectionFieldSolver&&) noexcept = default;

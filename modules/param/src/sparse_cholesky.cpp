@@ -9,7 +9,7 @@ namespace recto::param::detail {
 template <typename Scalar>
 struct BasicSparseCholesky<Scalar>::Impl {
   Eigen::CholmodDecomposition<Matrix, Eigen::Lower> chol;
-  Impl() {
+  explicit Impl(FactorOrdering ordering) {
     // Failures come back as Status; CHOLMOD must not print to the user's terminal.
     chol.cholmod().print = 0;
     chol.cholmod().error_handler = nullptr;
@@ -19,11 +19,15 @@ struct BasicSparseCholesky<Scalar>::Impl {
     // in about half the time simplicially (and with AMD: nested dissection saves a third of the
     // numeric work but costs ten times AMD's analysis, which one-shot solves pay).
     chol.setMode(Eigen::CholmodSimplicialLLt);
+    if (ordering == FactorOrdering::NestedDissection) {
+      chol.cholmod().nmethods = 1;
+      chol.cholmod().method[0].ordering = CHOLMOD_METIS;
+    }
   }
 };
 
 template <typename Scalar>
-BasicSparseCholesky<Scalar>::BasicSparseCholesky() : impl_(std::make_unique<Impl>()) {}
+BasicSparseCholesky<Scalar>::BasicSparseCholesky(FactorOrdering ordering) : impl_(std::make_unique<Impl>(ordering)) {}
 template <typename Scalar>
 BasicSparseCholesky<Scalar>::~BasicSparseCholesky() = default;
 template <typename Scalar>

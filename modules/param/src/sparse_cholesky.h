@@ -11,6 +11,7 @@
 #include <Eigen/SparseCore>
 
 #include "recto/core/result.h"
+#include "recto/param/factor_ordering.h"
 
 namespace recto::param::detail {
 
@@ -24,7 +25,7 @@ class BasicSparseCholesky {
   using Vector = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
   using DenseMatrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
 
-  BasicSparseCholesky();
+  explicit BasicSparseCholesky(FactorOrdering ordering = FactorOrdering::MinimumDegree);
   ~BasicSparseCholesky();
   BasicSparseCholesky(BasicSparseCholesky&&) noexcept;
   BasicSparseCholesky& operator=(BasicSparseCholesky&&) noexcept;

@@ -60,7 +60,9 @@ struct JacobianFieldSolver::Impl {
   param::TriangleFrames frames;
   Eigen::MatrixX2i edges;
   Eigen::VectorXd weights;
-  param::DirectionFieldSolver directions;
+  // Every edit of a line or vertical refactorizes γ's system: nested dissection's costlier
+  // analysis, paid once per mesh, makes each refactorization cheaper.
+  param::DirectionFieldSolver directions{{.symmetry = 1, .ordering = param::FactorOrdering::NestedDissection}};
   std::vector<int> directionFaces;  // the analysed constrained-face set
   bool directionsReady = false;
   int directionAnalyses = 0;

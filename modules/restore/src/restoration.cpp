@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <future>
 #include <cmath>
 #include <limits>
 
@@ -191,6 +192,22 @@ Result<Restoration> Restorer::solve(const JobContext& context) {
   report.filledHoles = m.holes;
   report.fillFaces = int(m.Ffill.rows() - m.F.rows());
   context.progress(0.0, "text direction and scale fields");
+  // The inversion's constrained system depends on the hard constraints only, not on the field:
+  // its elimination and factorization run beside the field's (an edit pays the longer of the
+  // two, not their sum).
+  std::future<Status> hardReady;
+  if (!m.injectiveAnalysed || m.hardDirty) {
+    hardReady = std::async(std::launch::async, [&m]() -> Status {
+      if (!m.injectiveAnalysed) {
+        if (auto s = m.injective.analyze(m.V, m.Ffill, m.hardConstraints()); !s) return s;
+        m.injectiveAnalysed = true;
+      } else if (auto s = m.injective.setConstraints(m.hardConstraints()); !s) {
+        return s;
+      }
+      m.hardDirty = false;
+      return {};
+    });
+  }
   if (m.directionsDirty) {
     auto d = m.fieldSolver.textDirections(m.set, context);
     if (!d) return d.error();
@@ -207,13 +224,9 @@ Result<Restoration> Restorer::solve(const JobContext& context) {
   context.progress(0.3, "locally injective inversion");
   const auto t1 = Clock::now();
   const auto targets = m.field.targets();
-  if (!m.injectiveAnalysed) {
-    if (auto s = m.injective.analyze(m.V, m.Ffill, m.hardConstraints()); !s) return s.error();
-    m.injectiveAnalysed = true;
-  } else if (m.hardDirty) {
-    if (auto s = m.injective.setConstraints(m.hardConstraints()); !s) return s.error();
+  if (hardReady.valid()) {
+    if (auto s = hardReady.get(); !s) return s.error();
   }
-  m.hardDirty = false;
   Result<param::InjectiveResult> solved = Error{ErrorCode::Internal, "not solved"};
   if (m.hasLast) {
     // Warm start from the last map (or the new linear solution when that is flip-free).

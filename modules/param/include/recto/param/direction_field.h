@@ -11,6 +11,7 @@
 
 #include "recto/core/job_context.h"
 #include "recto/core/result.h"
+#include "recto/param/factor_ordering.h"
 #include "recto/param/solve_report.h"
 
 namespace recto::param {
@@ -20,6 +21,8 @@ struct DirectionFieldOptions {
   /// Rotational symmetry n: 1 for directions (text flows left to right), 2 for lines
   /// (a direction and its opposite are the same), 4 for crosses.
   int symmetry = 1;
+  /// NestedDissection for a solver whose constrained faces change often (an editor).
+  FactorOrdering ordering = FactorOrdering::MinimumDegree;
   [[nodiscard]] Status Check() const;
 };
 

@@ -57,7 +57,9 @@ struct RestoreReport {
   bool warmStart = false;           ///< the result came from the previous solution (not a cold solve)
   int iterations = 0, substeps = 0; ///< Newton iterations and constraint sub-steps
   double fieldSeconds = 0;          ///< γ, α, β (only what the edits touched)
-  double inversionSeconds = 0;      ///< the injective solve
+  /// The injective solve after the field: the rest of its constrained factorization, which
+  /// runs beside the field's, and the solve itself.
+  double inversionSeconds = 0;
   double totalSeconds = 0;
 };
 
