@@ -25,6 +25,20 @@ TEST(Lscm, PlanarMeshIsReproducedUpToSimilarity) {
   EXPECT_EQ(countFlipped(grid.F, r->uv), 0);
 }
 
+TEST(Lscm, ALargePlaneTakesTheSupernodalFactorizationAndStaysExact) {
+  // 103k unknowns: above sparse_cholesky's switch to the supernodal factorization.
+  const mesh::TriangleMesh grid = test::planarGrid(330, 310, 1.0, 0.1);
+  ASSERT_GT(grid.V.rows(), 100002);
+  ASSERT_EQ(countFlipped(grid.F, grid.V.leftCols(2)), 0);  // a valid planar mesh to reproduce
+  const Eigen::MatrixX3d V = test::rigidlyMoved(grid.V);
+  auto r = lscm(V, grid.F);
+  ASSERT_TRUE(r) << r.error().message;
+  // Rounding grows with the system's conditioning: both factorizations land near 1e-8 of the
+  // size here, while a folded or mis-solved map is off by whole grid cells.
+  EXPECT_LT(test::alignedError(r->uv, grid.V.leftCols(2), false), 1e-7 * 330.0);
+  EXPECT_LT(r->report.residual, 1e-10);
+}
+
 TEST(Lscm, CylinderPatchUnrollsIsometrically) {
   const int n = 40, m = 25;
   const double R = 12, angle = 2.5, height = 20;

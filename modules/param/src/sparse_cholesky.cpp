@@ -6,6 +6,12 @@
 
 namespace recto::param::detail {
 
+// Above this many unknowns the supernodal factorization wins: its dense BLAS blocks grow with
+// the fill. Measured here on sheet meshes (AMD, Debian's ATLAS): at 25k complex unknowns
+// simplicial takes half the time, at 100k they tie, at 250k supernodal takes half (LSCM of a
+// 500k-triangle sheet: 5.1 → 3.8 s).
+constexpr Eigen::Index kSupernodalAbove = 100000;
+
 template <typename Scalar>
 struct BasicSparseCholesky<Scalar>::Impl {
   Eigen::CholmodDecomposition<Matrix, Eigen::Lower> chol;
@@ -13,11 +19,12 @@ struct BasicSparseCholesky<Scalar>::Impl {
     // Failures come back as Status; CHOLMOD must not print to the user's terminal.
     chol.cholmod().print = 0;
     chol.cholmod().error_handler = nullptr;
-    // Meshes give 2D-like fill where the simplicial factorization avoids the BLAS calls (and
-    // the BLAS's thread pool) that dominate supernodal factorizations of this size here:
-    // measured with Debian's ATLAS, the complex LSCM system of a 50k-triangle sheet factorizes
-    // in about half the time simplicially (and with AMD: nested dissection saves a third of the
-    // numeric work but costs ten times AMD's analysis, which one-shot solves pay).
+    // Meshes give 2D-like fill where, up to kSupernodalAbove unknowns, the simplicial
+    // factorization avoids the BLAS calls (and the BLAS's thread pool) that dominate
+    // supernodal factorizations of that size: the complex LSCM system of a 50k-triangle sheet
+    // factorizes in about half the time simplicially. AMD by default: nested dissection saves a
+    // third of the numeric work but costs about seven times AMD's analysis, which one-shot
+    // solves pay (factor_ordering.h).
     chol.setMode(Eigen::CholmodSimplicialLLt);
     if (ordering == FactorOrdering::NestedDissection) {
       chol.cholmod().nmethods = 1;
@@ -38,6 +45,7 @@ BasicSparseCholesky<Scalar>& BasicSparseCholesky<Scalar>::operator=(BasicSparseC
 template <typename Scalar>
 void BasicSparseCholesky<Scalar>::analyze(const Matrix& A) {
   RECTO_CHECK(A.rows() == A.cols() && A.isCompressed(), "SparseCholesky needs a square compressed matrix");
+  impl_->chol.setMode(A.rows() > kSupernodalAbove ? Eigen::CholmodSupernodalLLt : Eigen::CholmodSimplicialLLt);
   impl_->chol.analyzePattern(A);
   outer_.assign(A.outerIndexPtr(), A.outerIndexPtr() + A.outerSize() + 1);
   inner_.assign(A.innerIndexPtr(), A.innerIndexPtr() + A.nonZeros());
