@@ -4,6 +4,9 @@
 // damage, templates survive a save/load round trip; and the tracer runs on a real photo.
 #include <gtest/gtest.h>
 
+#include <optional>
+#include <utility>
+
 #include <Eigen/Dense>
 
 #include <algorithm>
@@ -33,6 +36,7 @@ struct Folio {
   double xHeightMm = 0;     // the font's x-height (line layout)
   double inkXHeightMm = 0;  // median ink box height of the x-height letters: what a letter measures
   double pageWidthMm = 0, pageHeightMm = 0;
+  std::optional<std::pair<Eigen::Vector2d, Eigen::Vector2d>> initialBox;  // the drop cap's ink box, mm
 };
 
 std::unique_ptr<Folio> makeFolio(synth::Preset preset, std::uint64_t seed) {
@@ -69,6 +73,7 @@ std::unique_ptr<Folio> makeFolio(synth::Preset preset, std::uint64_t seed) {
   std::vector<double> inkHeights;
   for (const auto& g : page->glyphs) {
     if (isXHeightLetter(g.character)) inkHeights.push_back(g.maxMm.y() - g.minMm.y());
+    if (g.line < 0) folio->initialBox = std::pair(g.minMm, g.maxMm);
   }
   RECTO_CHECK(!inkHeights.empty(), "a page without x-height letters");
   std::nth_element(inkHeights.begin(), inkHeights.begin() + std::ptrdiff_t(inkHeights.size() / 2), inkHeights.end());
@@ -309,15 +314,22 @@ TEST(AutoConstraints, SemiAutomaticTraceFollowsItsLine) {
     const Eigen::Vector2d pixel = img.raster.toPixel(flatPosition(*start, folio.sheet.F, img.uv));
     const TracedBaseline traced = tracer.traceFrom(pixel, {}, /*toEnd=*/true);
     ASSERT_GE(traced.points.size(), 10u);
+    // On its row: near the true baseline, continued 3.5 x-heights past its ends as in
+    // checkLines, and past a drop cap whose foot stands on the row (its ink continues the row).
+    std::vector<Eigen::Vector2d> row = b;
+    if (folio.initialBox && std::abs(folio.initialBox->second.y() - b.front().y()) < 0.3 * folio.xHeightMm) {
+      row.insert(row.begin(), Eigen::Vector2d(folio.initialBox->first.x(), b.front().y()));
+    }
     double minX = 1e9, maxX = -1e9;
     int off = 0;
     for (const auto& p : traced.points) {
       const auto sp = img.surfacePoint(folio.sheet.F, p);
       if (!sp) continue;
       const Eigen::Vector2d t = truePage(folio, *sp);
-      const double y = baselineY(b, t.x());
-      if (!std::isfinite(y) || std::abs(y - t.y()) > 0.3 * folio.xHeightMm) ++off;
-      else minX = std::min(minX, t.x()), maxX = std::max(maxX, t.x());
+      const double y = baselineY(row, t.x(), 3.5 * folio.xHeightMm);
+      const bool onRow = std::isfinite(y) && std::abs(y - t.y()) <= 0.3 * folio.xHeightMm;
+      if (!onRow) ++off;
+      if (onRow && std::isfinite(baselineY(b, t.x()))) minX = std::min(minX, t.x()), maxX = std::max(maxX, t.x());
     }
     EXPECT_LE(off, 3) << "line " << li;
     EXPECT_GE(maxX - minX, 0.6 * (b.back().x() - b.front().x())) << "line " << li;

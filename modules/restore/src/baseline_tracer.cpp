@@ -183,7 +183,30 @@ std::vector<Eigen::Vector2d> BaselineTracer::traceDirection(const Eigen::Vector2
     cur = points.back();
   }
   points.resize(std::max(committed, lastEvidence));
+  trimEndHook(points, committed);
   return points;
+}
+
+void BaselineTracer::trimEndHook(std::vector<Eigen::Vector2d>& points, std::size_t committed) const {
+  // The last columns had no stretch beyond them to steady the DP, and where the ink ends they
+  // may hook into a descender or towards the next row; a baseline runs straight over a few
+  // x-heights, so the end must follow the course of the points before it.
+  const double window = 3 * scale_.xHeightPx, limit = options_.maxKink * scale_.xHeightPx;
+  while (points.size() > committed + 1) {
+    const Eigen::Vector2d end = points.back();
+    double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
+    for (const auto& p : points) {
+      const double d = std::abs(p.x() - end.x());
+      if (d < window || d > 2 * window) continue;
+      n += 1, sx += p.x(), sy += p.y(), sxx += p.x() * p.x(), sxy += p.x() * p.y();
+    }
+    if (n < 4) return;
+    const double den = n * sxx - sx * sx;
+    const double slope = den > 0 ? (n * sxy - sx * sy) / den : 0.0;
+    const double course = (sy - slope * sx) / n + slope * end.x();
+    if (std::abs(end.y() - course) <= limit) return;
+    points.pop_back();
+  }
 }
 
 TracedBaseline BaselineTracer::traceFrom(const Eigen::Vector2d& start, const std::vector<Eigen::Vector2d>& userPoints,

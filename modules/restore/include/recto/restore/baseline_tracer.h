@@ -72,6 +72,9 @@ class BaselineTracer {
   // set the path ends at it. Returns rows per column.
   std::vector<double> solve(double x0, double y0, int dir, int columns, std::optional<double> targetRow,
                             const std::vector<std::vector<int>>* occupied) const;
+  // Drops the free end of `points` (after `committed`) while it leaves the straight course of
+  // the points one to two windows before it by more than maxKink.
+  void trimEndHook(std::vector<Eigen::Vector2d>& points, std::size_t committed) const;
   [[nodiscard]] bool evidenceAt(double x, double y) const;
   [[nodiscard]] bool onSheet(double x, double y) const;
 
