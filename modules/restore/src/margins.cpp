@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
+#include <utility>
 
 #include "recto/restore/flat_raster.h"
 
@@ -11,7 +13,8 @@ namespace recto::restore {
 Status MarginOptions::Check() const {
   if (!(inkThreshold > 0 && inkThreshold < 1)) return Error{ErrorCode::BadInput, "the ink threshold must lie in (0, 1)"};
   if (!(bandLow >= 0 && bandHigh > bandLow)) return Error{ErrorCode::BadInput, "the x-band must run upwards from the baseline"};
-  if (!(endGap > 0) || !(endReach > 0) || !(endLead >= 0) || !(tolerance > 0) || !(maxLineGap > 0)) {
+  if (!(endGap > 0) || !(endReach > 0) || !(endLead >= 0) || !(tolerance > 0) || !(maxLineGap > 0) ||
+      !(maxBridge >= 0)) {
     return Error{ErrorCode::BadInput, "margin gap and tolerance lengths must be positive"};
   }
   if (minLines < 2) return Error{ErrorCode::BadInput, "a margin needs at least two lines"};
@@ -107,6 +110,56 @@ Result<std::vector<Vertical>> chainAlignedEnds(const LineEndPoints& ends, const 
   }
   std::vector<std::vector<std::size_t>> groups(found.size());
   for (std::size_t i = 0; i < found.size(); ++i) groups[std::size_t(root(int(i)))].push_back(i);
+  std::erase_if(groups, [](const auto& g) { return g.empty(); });
+  // A few lines in a row without a clean end (a burn, an initial, a line the tracer split) cut a
+  // margin in two. The pieces of one margin lie on one nearly vertical straight line, which
+  // the drift that single linkage allows does not: join the nearest pair of chains, one of
+  // them a margin already, that one fit of u over v keeps within the tolerance, until no pair
+  // does. (The ragged ends of a paragraph's short last lines can line up too, but slanted.)
+  constexpr double kMaxSlope = 0.05;  // |du/dv|: the shear a first restoration leaves is ~1 %
+  const auto span = [&](const std::vector<std::size_t>& g) {
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (std::size_t i : g) lo = std::min(lo, found[i].at.y()), hi = std::max(hi, found[i].at.y());
+    return std::pair(lo, hi);
+  };
+  const auto straight = [&](const std::vector<std::size_t>& a, const std::vector<std::size_t>& b) {
+    double n = 0, sv = 0, su = 0, svv = 0, svu = 0;
+    for (const auto* g : {&a, &b}) {
+      for (std::size_t i : *g) {
+        const double v = found[i].at.y(), u = found[i].at.x();
+        n += 1, sv += v, su += u, svv += v * v, svu += v * u;
+      }
+    }
+    const double den = n * svv - sv * sv;
+    const double slope = den > 0 ? (n * svu - sv * su) / den : 0.0, at0 = (su - slope * sv) / n;
+    if (std::abs(slope) > kMaxSlope) return false;
+    for (const auto* g : {&a, &b}) {
+      for (std::size_t i : *g) {
+        if (std::abs(found[i].at.x() - (at0 + slope * found[i].at.y())) > options.tolerance * xHeightMm) return false;
+      }
+    }
+    return true;
+  };
+  for (bool joined = true; joined;) {
+    joined = false;
+    double bestGap = options.maxBridge * xHeightMm;
+    std::size_t bestA = 0, bestB = 0;
+    for (std::size_t a = 0; a < groups.size(); ++a) {
+      for (std::size_t b = a + 1; b < groups.size(); ++b) {
+        const auto [loA, hiA] = span(groups[a]);
+        const auto [loB, hiB] = span(groups[b]);
+        const double gap = std::max(loB - hiA, loA - hiB);  // negative where they overlap in v
+        const bool margin = int(std::max(groups[a].size(), groups[b].size())) >= options.minLines;
+        if (margin && gap > 0 && gap <= bestGap && straight(groups[a], groups[b])) {
+          bestGap = gap, bestA = a, bestB = b, joined = true;
+        }
+      }
+    }
+    if (joined) {
+      groups[bestA].insert(groups[bestA].end(), groups[bestB].begin(), groups[bestB].end());
+      groups.erase(groups.begin() + std::ptrdiff_t(bestB));
+    }
+  }
   std::vector<Vertical> out;
   for (auto& g : groups) {
     if (int(g.size()) < options.minLines) continue;

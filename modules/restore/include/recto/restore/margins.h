@@ -28,6 +28,8 @@ struct MarginOptions {
   double endGap = 2.0;         ///< an end needs bare parchment this long beyond it (word gaps are ~1.5)
   double tolerance = 0.5;      ///< ends of neighbouring lines this close in u (restored mm / x-height) share a margin
   double maxLineGap = 7.0;     ///< neighbouring lines are at most this far apart in v (bridges one missed line)
+  double maxBridge = 16.0;     ///< two chains this far apart in v join when one straight line through both
+                               ///< keeps every end within `tolerance` (a few lines without a clean end)
   int minLines = 4;            ///< a margin chains at least this many line ends
   [[nodiscard]] Status Check() const;
 };
@@ -50,7 +52,8 @@ using LineEndPoints = std::vector<std::optional<SurfacePoint>>;
 
 /// Chains line ends whose positions in `uv` (#V×2 restored page, mm, u right, v up) agree
 /// within options.tolerance × xHeightMm from one line to the next (at most maxLineGap
-/// x-heights apart in v) and returns every chain of at least minLines ends as a Vertical
+/// x-heights apart in v), joins chains up to maxBridge apart that one straight line fits
+/// within that tolerance, and returns every chain of at least minLines ends as a Vertical
 /// (top to bottom), ids `idPrefix`-1, -2, … BadInput for a non-positive x-height.
 Result<std::vector<Vertical>> chainAlignedEnds(const LineEndPoints& ends, const Eigen::MatrixX3i& F,
                                                const Eigen::MatrixX2d& uv, double xHeightMm, const std::string& idPrefix,
