@@ -118,6 +118,31 @@ TEST(Margins, AlignedStartsChainIntoOneVerticalWithoutTheDropCap) {
   }
 }
 
+TEST(Margins, AMarginCutByLinesWithoutStartsIsOneVerticalButASlantedRunJoinsNothing) {
+  const Page page;
+  const double xh = 3.4;  // lines 10 mm apart; single linkage bridges 7 x-heights (one missed line)
+  LineEndPoints starts;
+  // Twelve lines on one margin, the sixth to eighth without a start (30 mm: three lines).
+  for (int i = 0; i < 12; ++i) {
+    if (i >= 5 && i <= 7) continue;
+    starts.push_back(page.at(40.0 + 0.05 * i, 350.0 - 10.0 * i));
+  }
+  // Below, three line ends that chain (1.5 mm apart in u, within the tolerance) on a straight
+  // line slanted 3 : 20 (a paragraph's ragged last lines), 30 mm under the margin's last start.
+  for (int i = 0; i < 3; ++i) starts.push_back(page.at(41.5 + 1.5 * i, 210.0 - 10.0 * i));
+  auto margins = chainAlignedEnds(starts, page.F, page.uv, xh, "m");
+  ASSERT_TRUE(margins.isOk()) << margins.error().message;
+  ASSERT_EQ(margins->size(), 1u);
+  ASSERT_EQ(margins->front().points.size(), 9u);
+  for (const auto& p : margins->front().points) EXPECT_LT(flatPosition(p, page.F, page.uv).x(), 41.0);
+  // Without the bridge, the two pieces of the margin stand alone.
+  MarginOptions noBridge;
+  noBridge.maxBridge = 0;
+  auto pieces = chainAlignedEnds(starts, page.F, page.uv, xh, "m", noBridge);
+  ASSERT_TRUE(pieces.isOk());
+  EXPECT_EQ(pieces->size(), 2u);
+}
+
 TEST(Margins, RaggedEndsAndShortRunsMakeNoMargin) {
   const Page page;
   LineEndPoints ends;

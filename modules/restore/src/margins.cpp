@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <limits>
 #include <numeric>
 #include <utility>
@@ -114,17 +115,20 @@ Result<std::vector<Vertical>> chainAlignedEnds(const LineEndPoints& ends, const 
   // A few lines in a row without a clean end (a burn, an initial, a line the tracer split) cut a
   // margin in two. The pieces of one margin lie on one nearly vertical straight line, which
   // the drift that single linkage allows does not: join the nearest pair of chains, one of
-  // them a margin already, that one fit of u over v keeps within the tolerance, until no pair
-  // does. (The ragged ends of a paragraph's short last lines can line up too, but slanted.)
+  // them a margin already and neither a lone end, each nearly vertical and both on one
+  // straight fit of u over v within the tolerance, until no pair does. (The ragged ends of a
+  // paragraph's last lines can line up too, but slanted.)
   constexpr double kMaxSlope = 0.05;  // |du/dv|: the shear a first restoration leaves is ~1 %
   const auto span = [&](const std::vector<std::size_t>& g) {
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
     for (std::size_t i : g) lo = std::min(lo, found[i].at.y()), hi = std::max(hi, found[i].at.y());
     return std::pair(lo, hi);
   };
-  const auto straight = [&](const std::vector<std::size_t>& a, const std::vector<std::size_t>& b) {
+  // The straight fit u = at0 + slope·v through the ends of the given chains, if it is nearly
+  // vertical and keeps every end within the tolerance.
+  const auto straight = [&](std::initializer_list<const std::vector<std::size_t>*> chains) {
     double n = 0, sv = 0, su = 0, svv = 0, svu = 0;
-    for (const auto* g : {&a, &b}) {
+    for (const auto* g : chains) {
       for (std::size_t i : *g) {
         const double v = found[i].at.y(), u = found[i].at.x();
         n += 1, sv += v, su += u, svv += v * v, svu += v * u;
@@ -133,7 +137,7 @@ Result<std::vector<Vertical>> chainAlignedEnds(const LineEndPoints& ends, const 
     const double den = n * svv - sv * sv;
     const double slope = den > 0 ? (n * svu - sv * su) / den : 0.0, at0 = (su - slope * sv) / n;
     if (std::abs(slope) > kMaxSlope) return false;
-    for (const auto* g : {&a, &b}) {
+    for (const auto* g : chains) {
       for (std::size_t i : *g) {
         if (std::abs(found[i].at.x() - (at0 + slope * found[i].at.y())) > options.tolerance * xHeightMm) return false;
       }
@@ -146,11 +150,15 @@ Result<std::vector<Vertical>> chainAlignedEnds(const LineEndPoints& ends, const 
     std::size_t bestA = 0, bestB = 0;
     for (std::size_t a = 0; a < groups.size(); ++a) {
       for (std::size_t b = a + 1; b < groups.size(); ++b) {
+        const std::size_t larger = std::max(groups[a].size(), groups[b].size());
+        const std::size_t smaller = std::min(groups[a].size(), groups[b].size());
+        if (int(larger) < options.minLines || smaller < 2) continue;
         const auto [loA, hiA] = span(groups[a]);
         const auto [loB, hiB] = span(groups[b]);
         const double gap = std::max(loB - hiA, loA - hiB);  // negative where they overlap in v
-        const bool margin = int(std::max(groups[a].size(), groups[b].size())) >= options.minLines;
-        if (margin && gap > 0 && gap <= bestGap && straight(groups[a], groups[b])) {
+        // Each piece on its own and both together: a slanted run fits a tilted joint line.
+        if (gap > 0 && gap <= bestGap && straight({&groups[a]}) && straight({&groups[b]}) &&
+            straight({&groups[a], &groups[b]})) {
           bestGap = gap, bestA = a, bestB = b, joined = true;
         }
       }

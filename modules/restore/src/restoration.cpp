@@ -5,8 +5,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <future>
 #include <cmath>
+#include <future>
 #include <limits>
 
 #include "recto/mesh/topology.h"
