@@ -12,12 +12,10 @@ if(TARGET recto_synth)
   recto_add_test(restore_auto_constraints_test SOURCES auto_constraints_test.cpp
                  DEPS recto::restore recto::synth LABELS restore TIMEOUT 600)
   # The detectors against the truth (issue 7's targets), on one shrunk and one crumpled folio.
-  set_property(TEST restore_auto_constraints_test APPEND PROPERTY ENVIRONMENT
-    "GTEST_FILTER=*TemplateRoundTrip*:*TextImageStandsUpright*:*SemiAutomaticTrace*:*LinesLieOnTrueBaselines*:*MarginsAreTrueVerticals*:*CrumpledLetters*")
-  # Still failing (the shrunk folio's letters are noisy one by one), and the real curled page
-  # (it needs the shared data): with the "slow" label, not in CI.
+  set_property(TEST restore_auto_constraints_test APPEND PROPERTY ENVIRONMENT "GTEST_FILTER=-*TracerRunsOnARealCurledPage*")
+  # The real curled page needs the shared data: with the "slow" label, not in CI.
   add_test(NAME restore_auto_constraints_accuracy_slow COMMAND restore_auto_constraints_test
-           --gtest_filter=*ShrunkLetters*:*TracerRunsOnARealCurledPage*)
+           --gtest_filter=*TracerRunsOnARealCurledPage*)
   set_tests_properties(restore_auto_constraints_accuracy_slow PROPERTIES TIMEOUT 1800 LABELS "restore;slow"
     ENVIRONMENT "RECTO_SHARED_DATA=${RECTO_SHARED_DATA_DIR}")
 endif()

@@ -131,6 +131,25 @@ double pearson(const std::vector<double>& a, const std::vector<double>& b) {
   return dx.dot(dy) / std::sqrt(dx.squaredNorm() * dy.squaredNorm());
 }
 
+// RMS of log(measured / truth) about its median (measured scales are relative to a template).
+double logErrorRms(const std::vector<double>& measured, const std::vector<double>& truth) {
+  std::vector<double> e;
+  for (std::size_t i = 0; i < measured.size(); ++i) e.push_back(std::log(measured[i] / truth[i]));
+  std::vector<double> byValue = e;
+  std::nth_element(byValue.begin(), byValue.begin() + std::ptrdiff_t(byValue.size() / 2), byValue.end());
+  double sq = 0;
+  for (double v : e) sq += std::pow(v - byValue[byValue.size() / 2], 2);
+  return std::sqrt(sq / double(e.size()));
+}
+
+// Standard deviation of log(x).
+double logSpread(const std::vector<double>& x) {
+  double mean = 0, sq = 0;
+  for (double v : x) mean += std::log(v) / double(x.size());
+  for (double v : x) sq += std::pow(std::log(v) - mean, 2);
+  return std::sqrt(sq / double(x.size()));
+}
+
 struct Detected {
   std::unique_ptr<Folio> folio;
   AutoConstraintDetails details;
@@ -227,13 +246,9 @@ void checkLetters(synth::Preset preset) {
   // The anisotropy the letters measure (relative to the template: compared about the
   // medians) follows the true one letter by letter; matches on other letters at their own
   // widths would leave an RMS of 0.27.
-  std::vector<double> ratioError;
-  for (std::size_t i = 0; i < along.size(); ++i) ratioError.push_back(std::log(along[i] / across[i]) - std::log(trueAlong[i] / trueAcross[i]));
-  std::vector<double> byValue = ratioError;
-  std::nth_element(byValue.begin(), byValue.begin() + std::ptrdiff_t(byValue.size() / 2), byValue.end());
-  double ratioSq = 0;
-  for (double e : ratioError) ratioSq += std::pow(e - byValue[byValue.size() / 2], 2);
-  const double ratioRms = std::sqrt(ratioSq / double(ratioError.size()));
+  std::vector<double> ratio, trueRatio;
+  for (std::size_t i = 0; i < along.size(); ++i) ratio.push_back(along[i] / across[i]), trueRatio.push_back(trueAlong[i] / trueAcross[i]);
+  const double ratioRms = logErrorRms(ratio, trueRatio);
   ::testing::Test::RecordProperty("anisotropy_rms", std::to_string(ratioRms));
   EXPECT_LT(ratioRms, 0.1);
   std::vector<double> sorted = pageXh;
@@ -241,11 +256,21 @@ void checkLetters(synth::Preset preset) {
   const double medianXh = sorted[sorted.size() / 2];
   // The template's box is the ink box of its letter (the font's x-height is a quarter more).
   EXPECT_NEAR(medianXh, folio.inkXHeightMm, 0.05 * folio.inkXHeightMm);
+  // Letter by letter, each scale against the true stretch at its face (about the medians: the
+  // template's own size is relative): within a few per cent. Where the true stretch varies by
+  // more than that over the page, the letters must also follow it; where it hardly varies (the
+  // shrunk folio: 1 %), a correlation measures only the letters' noise.
+  EXPECT_LT(logErrorRms(along, trueAlong), 0.06);
+  EXPECT_LT(logErrorRms(across, trueAcross), 0.05);
   const double rAlong = pearson(along, trueAlong), rAcross = pearson(across, trueAcross);
   ::testing::Test::RecordProperty("r_along", std::to_string(rAlong));
   ::testing::Test::RecordProperty("r_across", std::to_string(rAcross));
-  EXPECT_GT(rAlong, 0.5);
-  EXPECT_GT(rAcross, 0.5);
+  if (logSpread(trueAlong) > 0.02) {
+    EXPECT_GT(rAlong, 0.5);
+  }
+  if (logSpread(trueAcross) > 0.02) {
+    EXPECT_GT(rAcross, 0.5);
+  }
   // Line pitch samples exist and also follow the true across stretch.
   std::vector<double> pitch, truePitch;
   for (const ScaleSample& s : d.details.constraints.scales) {

@@ -84,6 +84,9 @@ Status LetterSizeOptions::Check() const {
   if (clusters < 1) return Error{ErrorCode::BadInput, "at least one letter cluster is needed"};
   if (!(minNcc > -1 && minNcc < 1)) return Error{ErrorCode::BadInput, "minimum NCC must be in (−1, 1)"};
   if (!(scaleSearch > 0 && scaleSearch < 0.8)) return Error{ErrorCode::BadInput, "scale search must be in (0, 0.8)"};
+  if (!(maxNeighbourDeviation > 0) || !(neighbourRadius > 0)) {
+    return Error{ErrorCode::BadInput, "the neighbour deviation and radius must be positive"};
+  }
   return {};
 }
 
@@ -249,6 +252,34 @@ Result<LetterTemplate> buildLetterTemplate(const TextImage& image, const Writing
   return letter;
 }
 
+namespace {
+
+// Drops the detections whose scales stand out from their neighbours' (LetterSizeOptions).
+std::vector<LetterDetection> withoutNeighbourOutliers(const std::vector<LetterDetection>& all, const WritingScale& scale,
+                                                      const LetterSizeOptions& options) {
+  const double radius = options.neighbourRadius * scale.linePitchPx;
+  std::vector<LetterDetection> kept;
+  std::vector<double> along, across;
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    along.clear();
+    across.clear();
+    for (std::size_t j = 0; j < all.size(); ++j) {
+      if (j == i || (all[j].centrePx - all[i].centrePx).norm() > radius) continue;
+      along.push_back(std::log(all[j].along));
+      across.push_back(std::log(all[j].across));
+    }
+    const bool judged = along.size() >= 5;
+    if (judged && (std::abs(std::log(all[i].along) - detail::median(along)) > options.maxNeighbourDeviation ||
+                   std::abs(std::log(all[i].across) - detail::median(across)) > options.maxNeighbourDeviation)) {
+      continue;
+    }
+    kept.push_back(all[i]);
+  }
+  return kept;
+}
+
+}  // namespace
+
 std::vector<LetterDetection> detectLetters(const TextImage& image, const WritingScale& scale, const LetterTemplate& letter,
                                            const LetterSizeOptions& options) {
   RECTO_CHECK(options.Check().isOk(), "bad letter size options");
@@ -312,7 +343,7 @@ std::vector<LetterDetection> detectLetters(const TextImage& image, const Writing
     if (best < options.minNcc) continue;
     out.push_back({c, sx, sy, sy * letter.xHeightMm, best});
   }
-  return out;
+  return withoutNeighbourOutliers(out, scale, options);
 }
 
 }  // namespace recto::restore

@@ -46,6 +46,12 @@ struct LetterSizeOptions {
   /// 0.9 only the letter itself (0.04–0.07).
   double minNcc = 0.9;
   double scaleSearch = 0.2; ///< search ±this fraction around the box-based scale, per axis
+  /// A detection whose along or across scale differs from the median of its neighbours (within
+  /// neighbourRadius line pitches, at least 5 of them) by more than this, in log, is another
+  /// letter the template also fits (a t is a fifth taller than an a): the stretch of the
+  /// parchment varies by a few per cent over that distance, not by a fifth.
+  double maxNeighbourDeviation = 0.12;
+  double neighbourRadius = 3.0;
   [[nodiscard]] Status Check() const;
 };
 
