@@ -69,7 +69,8 @@ struct LetterDetection {
 Result<LetterTemplate> buildLetterTemplate(const TextImage& image, const WritingScale& scale,
                                            const LetterSizeOptions& options = {}, const std::string& source = "");
 
-/// Multi-scale NCC of `letter` at every glyph-sized ink component of `image`.
+/// Multi-scale NCC of `letter` at every glyph-sized ink component of `image`, without the
+/// matches whose scales stand out from their neighbours' (LetterSizeOptions::maxNeighbourDeviation).
 std::vector<LetterDetection> detectLetters(const TextImage& image, const WritingScale& scale, const LetterTemplate& letter,
                                            const LetterSizeOptions& options = {});
 
