@@ -194,17 +194,12 @@ void BaselineTracer::trimEndHook(std::vector<Eigen::Vector2d>& points, std::size
   const double window = 3 * scale_.xHeightPx, limit = options_.maxKink * scale_.xHeightPx;
   while (points.size() > committed + 1) {
     const Eigen::Vector2d end = points.back();
-    double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
+    detail::LineFit course;
     for (const auto& p : points) {
       const double d = std::abs(p.x() - end.x());
-      if (d < window || d > 2 * window) continue;
-      n += 1, sx += p.x(), sy += p.y(), sxx += p.x() * p.x(), sxy += p.x() * p.y();
+      if (d >= window && d <= 2 * window) course.add(p.x(), p.y());
     }
-    if (n < 4) return;
-    const double den = n * sxx - sx * sx;
-    const double slope = den > 0 ? (n * sxy - sx * sy) / den : 0.0;
-    const double course = (sy - slope * sx) / n + slope * end.x();
-    if (std::abs(end.y() - course) <= limit) return;
+    if (course.count() < 4 || std::abs(end.y() - course.at(end.x())) <= limit) return;
     points.pop_back();
   }
 }
@@ -245,16 +240,10 @@ std::vector<TracedBaseline> splitAtKinks(const TracedBaseline& line, double wind
   // Straight-line fits on each side of every point; the difference of their predictions
   // one window ahead is the bend.
   const auto fit = [&](int a, int b, double* slope, double* at, double x) {
-    double sx = 0, sy = 0, sxx = 0, sxy = 0;
-    const int m = b - a;
-    for (int i = a; i < b; ++i) sx += p[std::size_t(i)].x(), sy += p[std::size_t(i)].y();
-    const double mx = sx / m, my = sy / m;
-    for (int i = a; i < b; ++i) {
-      const double dx = p[std::size_t(i)].x() - mx;
-      sxx += dx * dx, sxy += dx * (p[std::size_t(i)].y() - my);
-    }
-    *slope = sxx > 0 ? sxy / sxx : 0.0;
-    *at = my + *slope * (x - mx);
+    detail::LineFit f;
+    for (int i = a; i < b; ++i) f.add(p[std::size_t(i)].x(), p[std::size_t(i)].y());
+    *slope = f.slope();
+    *at = f.at(x);
   };
   for (int i = 0; i < n; ++i) {
     int a = i, b = i;

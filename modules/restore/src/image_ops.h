@@ -101,6 +101,25 @@ inline double quantile(std::vector<double> v, double q) {
   return *k;
 }
 
+// Least-squares straight line y = at(x) through points added one by one (centred sums).
+class LineFit {
+ public:
+  void add(double x, double y) {
+    n_ += 1;
+    const double dx = x - mx_;
+    mx_ += dx / n_;
+    my_ += (y - my_) / n_;
+    sxx_ += dx * (x - mx_);
+    sxy_ += dx * (y - my_);
+  }
+  [[nodiscard]] int count() const { return int(n_); }
+  [[nodiscard]] double slope() const { return sxx_ > 0 ? sxy_ / sxx_ : 0.0; }
+  [[nodiscard]] double at(double x) const { return my_ + slope() * (x - mx_); }
+
+ private:
+  double n_ = 0, mx_ = 0, my_ = 0, sxx_ = 0, sxy_ = 0;
+};
+
 // A 4-connected component of a binary image.
 struct Component {
   int x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // inclusive pixel box

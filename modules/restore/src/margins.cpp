@@ -7,6 +7,7 @@
 #include <numeric>
 #include <utility>
 
+#include "image_ops.h"
 #include "recto/restore/flat_raster.h"
 
 namespace recto::restore {
@@ -32,6 +33,61 @@ double baselineRow(const TracedBaseline& line, double x) {
   const auto it = std::lower_bound(p.begin(), p.end(), x, [](const Eigen::Vector2d& a, double v) { return a.x() < v; });
   const auto a = *(it - 1), b = *it;
   return b.x() > a.x() ? a.y() + (x - a.x()) / (b.x() - a.x()) * (b.y() - a.y()) : a.y();
+}
+
+// A few lines in a row without a clean end (a burn, an initial, a line the tracer split) cut a
+// margin in two. The pieces of one margin lie on one nearly vertical straight line, which the
+// drift that single linkage allows does not: join the nearest pair of chains (ends' indices
+// into `at`, restored u, v), one of them a margin already and neither a lone end, each nearly
+// vertical and both on one straight fit of u over v within the tolerance, until no pair does.
+// (The ragged ends of a paragraph's last lines can line up too, but slanted.)
+void joinPiecesOfOneMargin(std::vector<std::vector<std::size_t>>& groups, const std::vector<Eigen::Vector2d>& at,
+                           const MarginOptions& options, double xHeightMm) {
+  constexpr double kMaxSlope = 0.05;  // |du/dv|: the shear a first restoration leaves is ~1 %
+  const auto span = [&](const std::vector<std::size_t>& g) {
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (std::size_t i : g) lo = std::min(lo, at[i].y()), hi = std::max(hi, at[i].y());
+    return std::pair(lo, hi);
+  };
+  // Whether the fit of u over v through the given chains is nearly vertical and keeps every end
+  // within the tolerance.
+  const auto straight = [&](std::initializer_list<const std::vector<std::size_t>*> chains) {
+    detail::LineFit fit;
+    for (const auto* g : chains) {
+      for (std::size_t i : *g) fit.add(at[i].y(), at[i].x());
+    }
+    if (std::abs(fit.slope()) > kMaxSlope) return false;
+    for (const auto* g : chains) {
+      for (std::size_t i : *g) {
+        if (std::abs(at[i].x() - fit.at(at[i].y())) > options.tolerance * xHeightMm) return false;
+      }
+    }
+    return true;
+  };
+  for (bool joined = true; joined;) {
+    joined = false;
+    double bestGap = options.maxBridge * xHeightMm;
+    std::size_t bestA = 0, bestB = 0;
+    for (std::size_t a = 0; a < groups.size(); ++a) {
+      for (std::size_t b = a + 1; b < groups.size(); ++b) {
+        const std::size_t larger = std::max(groups[a].size(), groups[b].size());
+        const std::size_t smaller = std::min(groups[a].size(), groups[b].size());
+        if (int(larger) < options.minLines || smaller < 2) continue;
+        const auto [loA, hiA] = span(groups[a]);
+        const auto [loB, hiB] = span(groups[b]);
+        const double gap = std::max(loB - hiA, loA - hiB);  // negative where they overlap in v
+        // Each piece on its own and both together: a slanted run fits a tilted joint line.
+        if (gap > 0 && gap <= bestGap && straight({&groups[a]}) && straight({&groups[b]}) &&
+            straight({&groups[a], &groups[b]})) {
+          bestGap = gap, bestA = a, bestB = b, joined = true;
+        }
+      }
+    }
+    if (joined) {
+      groups[bestA].insert(groups[bestA].end(), groups[bestB].begin(), groups[bestB].end());
+      groups.erase(groups.begin() + std::ptrdiff_t(bestB));
+    }
+  }
 }
 
 }  // namespace
@@ -112,62 +168,9 @@ Result<std::vector<Vertical>> chainAlignedEnds(const LineEndPoints& ends, const 
   std::vector<std::vector<std::size_t>> groups(found.size());
   for (std::size_t i = 0; i < found.size(); ++i) groups[std::size_t(root(int(i)))].push_back(i);
   std::erase_if(groups, [](const auto& g) { return g.empty(); });
-  // A few lines in a row without a clean end (a burn, an initial, a line the tracer split) cut a
-  // margin in two. The pieces of one margin lie on one nearly vertical straight line, which
-  // the drift that single linkage allows does not: join the nearest pair of chains, one of
-  // them a margin already and neither a lone end, each nearly vertical and both on one
-  // straight fit of u over v within the tolerance, until no pair does. (The ragged ends of a
-  // paragraph's last lines can line up too, but slanted.)
-  constexpr double kMaxSlope = 0.05;  // |du/dv|: the shear a first restoration leaves is ~1 %
-  const auto span = [&](const std::vector<std::size_t>& g) {
-    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-    for (std::size_t i : g) lo = std::min(lo, found[i].at.y()), hi = std::max(hi, found[i].at.y());
-    return std::pair(lo, hi);
-  };
-  // The straight fit u = at0 + slope·v through the ends of the given chains, if it is nearly
-  // vertical and keeps every end within the tolerance.
-  const auto straight = [&](std::initializer_list<const std::vector<std::size_t>*> chains) {
-    double n = 0, sv = 0, su = 0, svv = 0, svu = 0;
-    for (const auto* g : chains) {
-      for (std::size_t i : *g) {
-        const double v = found[i].at.y(), u = found[i].at.x();
-        n += 1, sv += v, su += u, svv += v * v, svu += v * u;
-      }
-    }
-    const double den = n * svv - sv * sv;
-    const double slope = den > 0 ? (n * svu - sv * su) / den : 0.0, at0 = (su - slope * sv) / n;
-    if (std::abs(slope) > kMaxSlope) return false;
-    for (const auto* g : chains) {
-      for (std::size_t i : *g) {
-        if (std::abs(found[i].at.x() - (at0 + slope * found[i].at.y())) > options.tolerance * xHeightMm) return false;
-      }
-    }
-    return true;
-  };
-  for (bool joined = true; joined;) {
-    joined = false;
-    double bestGap = options.maxBridge * xHeightMm;
-    std::size_t bestA = 0, bestB = 0;
-    for (std::size_t a = 0; a < groups.size(); ++a) {
-      for (std::size_t b = a + 1; b < groups.size(); ++b) {
-        const std::size_t larger = std::max(groups[a].size(), groups[b].size());
-        const std::size_t smaller = std::min(groups[a].size(), groups[b].size());
-        if (int(larger) < options.minLines || smaller < 2) continue;
-        const auto [loA, hiA] = span(groups[a]);
-        const auto [loB, hiB] = span(groups[b]);
-        const double gap = std::max(loB - hiA, loA - hiB);  // negative where they overlap in v
-        // Each piece on its own and both together: a slanted run fits a tilted joint line.
-        if (gap > 0 && gap <= bestGap && straight({&groups[a]}) && straight({&groups[b]}) &&
-            straight({&groups[a], &groups[b]})) {
-          bestGap = gap, bestA = a, bestB = b, joined = true;
-        }
-      }
-    }
-    if (joined) {
-      groups[bestA].insert(groups[bestA].end(), groups[bestB].begin(), groups[bestB].end());
-      groups.erase(groups.begin() + std::ptrdiff_t(bestB));
-    }
-  }
+  std::vector<Eigen::Vector2d> at;
+  for (const End& e : found) at.push_back(e.at);
+  joinPiecesOfOneMargin(groups, at, options, xHeightMm);
   std::vector<Vertical> out;
   for (auto& g : groups) {
     if (int(g.size()) < options.minLines) continue;
