@@ -227,17 +227,20 @@ void expectLinesHold(const Sheet& s, const FlatConstraints& c, const Eigen::Matr
 TEST(Injective, AddingALineOnAReusedSolverMatchesAFreshSolver) {
   // setConstraints with a new text line (a changed constraint structure) must leave the solver
   // exactly as a fresh analyze would: the same cold and warm results.
+  // Both orders: the editor's (nested dissection) adapts its last order to the new pattern.
   const Sheet s;
-  for (int variant = 0; variant < 4; ++variant) {
+  for (int variant = 0; variant < 8; ++variant) {
     SCOPED_TRACE(variant);
+    InjectiveOptions options;
+    options.ordering = variant < 4 ? FactorOrdering::MinimumDegree : FactorOrdering::NestedDissection;
     const double mirrorRadius = variant % 2 == 1 ? 5.0 : 0.0;
-    // Variants 2, 3: no pin (a gauge vertex holds the translation), stronger waves, and the
+    // Variants 2, 3 (6, 7): no pin (a gauge vertex holds the translation), stronger waves, and the
     // added line between lines far apart, as in the restorer's edits.
-    const bool pin = variant < 2;
+    const bool pin = variant % 4 < 2;
     const std::vector<Eigen::Matrix2d> T = wavyTargets(s, mirrorRadius, pin ? 0.8 : 2.5);
     const FlatConstraints before = pin ? textLines({4, 12, 24}) : textLines({3, 27}, false);
     const FlatConstraints after = pin ? textLines({4, 12, 18, 24}) : textLines({3, 15, 27}, false);
-    InjectiveSolver reused;
+    InjectiveSolver reused(options);
     ASSERT_TRUE(reused.analyze(s.sheet.V, s.sheet.F, before));
     auto first = reused.solve(T);
     ASSERT_TRUE(first) << first.error().message;
@@ -247,7 +250,7 @@ TEST(Injective, AddingALineOnAReusedSolverMatchesAFreshSolver) {
     auto cold = reused.solve(T);
     ASSERT_TRUE(cold) << cold.error().message;
 
-    InjectiveSolver fresh;
+    InjectiveSolver fresh(options);
     ASSERT_TRUE(fresh.analyze(s.sheet.V, s.sheet.F, after));
     auto freshCold = fresh.solve(T);
     ASSERT_TRUE(freshCold) << freshCold.error().message;

@@ -27,6 +27,10 @@ class ConstraintElimination {
   [[nodiscard]] int rowCount() const { return rowCount_; }
   /// n × freeCount basis of the null space of C (identity on free variables).
   [[nodiscard]] const Eigen::SparseMatrix<double, Eigen::ColMajor, int>& basis() const { return N_; }
+  /// Free index → variable.
+  [[nodiscard]] const std::vector<int>& freeVariables() const { return freeVars_; }
+  /// Variable → free index, or −1 for a pivot.
+  [[nodiscard]] const std::vector<int>& freeIndices() const { return freeIndex_; }
   /// Rows of N as (free index, coefficient) lists, for fast assembly.
   [[nodiscard]] const std::vector<std::vector<std::pair<int, double>>>& basisRows() const { return nRows_; }
 

@@ -17,12 +17,15 @@ void ReducedAssembler::build(const Eigen::MatrixX3i& F, int axes, const std::arr
     size_ += elim[std::size_t(a)]->freeCount();
   }
   const int local = 3 * axes;
-  struct Contribution {
-    int row, col, local;
-    double coef;
-  };
-  std::vector<Contribution> contributions;
-  contributions.reserve(std::size_t(F.rows()) * std::size_t(local * local));
+  // Every (row ≥ column) product of two basis entries of one triangle's block, in triangle
+  // order (the assembly pass reads them so).
+  std::vector<int> rowOf, colOf;
+  rowOf.reserve(std::size_t(F.rows()) * std::size_t(local * local));
+  colOf.reserve(rowOf.capacity());
+  coef_.clear();
+  coef_.reserve(rowOf.capacity());
+  local_.clear();
+  local_.reserve(rowOf.capacity());
   triStart_.assign(std::size_t(F.rows()) + 1, 0);
   for (Eigen::Index t = 0; t < F.rows(); ++t) {
     for (int q = 0; q < local; ++q) {
@@ -34,33 +37,61 @@ void ReducedAssembler::build(const Eigen::MatrixX3i& F, int axes, const std::arr
         for (const auto& [fi, ci] : rowsP) {
           for (const auto& [fj, cj] : rowsQ) {
             const int i = offP + fi, j = offQ + fj;
-            if (i >= j) contributions.push_back({i, j, p + q * local, ci * cj});
+            if (i < j) continue;
+            rowOf.push_back(i);
+            colOf.push_back(j);
+            local_.push_back(p + q * local);
+            coef_.push_back(ci * cj);
           }
         }
       }
     }
-    triStart_[std::size_t(t) + 1] = int(contributions.size());
+    triStart_[std::size_t(t) + 1] = int(rowOf.size());
   }
-  std::vector<Eigen::Triplet<double, int>> trip;
-  trip.reserve(contributions.size() + std::size_t(size_));
-  for (const auto& c : contributions) trip.emplace_back(c.row, c.col, 1.0);
-  for (int i = 0; i < size_; ++i) trip.emplace_back(i, i, 1.0);
+  // The pattern column by column: the contributions bucketed by column (counting sort), each
+  // column's distinct rows (and the diagonal) found with a stamp array, sorted, and every
+  // contribution's value index read from a row → position array: linear work, no search.
+  const std::size_t count = rowOf.size();
+  std::vector<int> columnStart(std::size_t(size_) + 1, 0);
+  for (std::size_t k = 0; k < count; ++k) ++columnStart[std::size_t(colOf[k]) + 1];
+  for (int j = 0; j < size_; ++j) columnStart[std::size_t(j) + 1] += columnStart[std::size_t(j)];
+  std::vector<int> byColumn(count);
+  {
+    std::vector<int> fill(columnStart.begin(), columnStart.end() - 1);
+    for (std::size_t k = 0; k < count; ++k) byColumn[std::size_t(fill[std::size_t(colOf[k])]++)] = int(k);
+  }
+  std::vector<int> outer(std::size_t(size_) + 1, 0), inner;
+  inner.reserve(count / 2 + std::size_t(size_));
+  std::vector<int> stamp(std::size_t(size_), -1), position(std::size_t(size_), 0), rows;
+  target_.resize(count);
+  for (int j = 0; j < size_; ++j) {
+    rows.clear();
+    rows.push_back(j);  // the diagonal is always stored
+    stamp[std::size_t(j)] = j;
+    for (int b = columnStart[std::size_t(j)]; b < columnStart[std::size_t(j) + 1]; ++b) {
+      const int i = rowOf[std::size_t(byColumn[std::size_t(b)])];
+      if (stamp[std::size_t(i)] != j) {
+        stamp[std::size_t(i)] = j;
+        rows.push_back(i);
+      }
+    }
+    std::sort(rows.begin(), rows.end());
+    const int base = int(inner.size());
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+      position[std::size_t(rows[r])] = base + int(r);
+      inner.push_back(rows[r]);
+    }
+    outer[std::size_t(j) + 1] = int(inner.size());
+    for (int b = columnStart[std::size_t(j)]; b < columnStart[std::size_t(j) + 1]; ++b) {
+      const int k = byColumn[std::size_t(b)];
+      target_[std::size_t(k)] = position[std::size_t(rowOf[std::size_t(k)])];
+    }
+  }
   pattern_.resize(size_, size_);
-  pattern_.setFromTriplets(trip.begin(), trip.end());
-  pattern_.makeCompressed();
-  target_.resize(contributions.size());
-  coef_.resize(contributions.size());
-  local_.resize(contributions.size());
-  const int* outer = pattern_.outerIndexPtr();
-  const int* inner = pattern_.innerIndexPtr();
-  for (std::size_t k = 0; k < contributions.size(); ++k) {
-    const auto& c = contributions[k];
-    const int* begin = inner + outer[c.col];
-    const int* end = inner + outer[c.col + 1];
-    target_[k] = int(std::lower_bound(begin, end, c.row) - inner);
-    coef_[k] = c.coef;
-    local_[k] = c.local;
-  }
+  pattern_.resizeNonZeros(Eigen::Index(inner.size()));
+  std::copy(outer.begin(), outer.end(), pattern_.outerIndexPtr());
+  std::copy(inner.begin(), inner.end(), pattern_.innerIndexPtr());
+  std::fill(pattern_.valuePtr(), pattern_.valuePtr() + inner.size(), 1.0);
 }
 
 void ReducedAssembler::assemble(const std::vector<double>& blocks, SpMat& out) const {
@@ -106,6 +137,8 @@ Status FlatSystem::setMesh(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F)
   nv_ = int(V.rows());
   F_ = F;
   hasStructure_ = structureReused_ = false;
+  elim_ = {};  // a new mesh: no last order to adapt (analyzeReduced)
+  vertexDegree_ = {};
   frames_ = triangleFrames(V, F);
   laplacianBlocks_.assign(std::size_t(F.rows()) * 9, 0.0);
   std::vector<Eigen::Triplet<double, int>> trip;
@@ -155,6 +188,60 @@ bool samePins(const FlatConstraints& a, const FlatConstraints& b) {
 
 }  // namespace
 
+// A text line added to the v axis (or a margin to u) changes the reduced pattern only around
+// its points, and couples the few variables its points now share (hubs) to all of them. So
+// the last order, with the new hubs moved to the end, stays close to a fresh one at a fraction
+// of its cost (on a 47k-triangle folio: 6 ms against 16 for minimum degree and about 100 for
+// nested dissection, 1–6 % more fill per added line). A fresh order (chol_'s ordering) is
+// taken when there is no last one, or when the adapted one fills more than kOrderFillSlack
+// times the last fresh one.
+constexpr int kHubDegree = 24;  // a mesh vertex has about 7 neighbours, a hub hundreds
+constexpr double kOrderFillSlack = 1.2;
+
+void FlatSystem::analyzeReduced(int axis, const std::vector<int>& lastFree, const std::vector<int>& lastOrder) {
+  const auto a = std::size_t(axis);
+  const SpMat& A = reduced_[a];
+  const int n = int(A.rows());
+  std::vector<int> degree(std::size_t(n), 0);
+  for (int j = 0; j < n; ++j) {
+    for (int k = A.outerIndexPtr()[j]; k < A.outerIndexPtr()[j + 1]; ++k) {
+      const int i = A.innerIndexPtr()[k];
+      ++degree[std::size_t(j)];
+      if (i != j) ++degree[std::size_t(i)];
+    }
+  }
+  const auto& freeIndex = elim_[a].freeIndices();
+  bool analysed = chol_[a].samePattern(A);
+  if (!analysed && !lastOrder.empty() && vertexDegree_[a].size() == std::size_t(nv_)) {
+    std::vector<int> released, kept, hubs;
+    std::vector<char> placed(std::size_t(n), 0);
+    for (const int k : lastOrder) {
+      const int v = lastFree[std::size_t(k)];
+      const int i = freeIndex[std::size_t(v)];
+      if (i < 0) continue;
+      placed[std::size_t(i)] = 1;
+      const bool newHub = degree[std::size_t(i)] > kHubDegree && vertexDegree_[a][std::size_t(v)] <= kHubDegree;
+      (newHub ? hubs : kept).push_back(i);
+    }
+    for (int i = 0; i < n; ++i) {
+      if (placed[std::size_t(i)] == 0) released.push_back(i);  // a pivot before: few neighbours
+    }
+    std::vector<int> order = std::move(released);
+    order.insert(order.end(), kept.begin(), kept.end());
+    order.insert(order.end(), hubs.begin(), hubs.end());
+    chol_[a].analyze(A, std::move(order));
+    analysed = chol_[a].factorNonZeros() <= kOrderFillSlack * freshFill_[a];
+  }
+  if (!analysed) {
+    chol_[a].analyze(A);
+    freshFill_[a] = chol_[a].factorNonZeros();
+  }
+  vertexDegree_[a].assign(std::size_t(nv_), 0);
+  for (int v = 0; v < nv_; ++v) {
+    if (freeIndex[std::size_t(v)] >= 0) vertexDegree_[a][std::size_t(v)] = degree[std::size_t(freeIndex[std::size_t(v)])];
+  }
+}
+
 Status FlatSystem::setConstraints(const FlatConstraints& constraints) {
   RECTO_CHECK(nv_ > 0, "FlatSystem::setConstraints before setMesh");
   // An axis whose rows did not change keeps its elimination and factorization: an added text
@@ -184,12 +271,19 @@ Status FlatSystem::setConstraints(const FlatConstraints& constraints) {
       gaugeRow_[std::size_t(a)] = int(rows.size());
       rows.push_back({{{gaugeVertex_, 1.0}}});
     }
+    // What adapting the last fill-reducing order needs, before the elimination is rebuilt.
+    std::vector<int> lastFree, lastOrder;
+    if (chol_[std::size_t(a)].analyzed() && elim_[std::size_t(a)].freeCount() > 0) {
+      lastFree = elim_[std::size_t(a)].freeVariables();
+      lastOrder = chol_[std::size_t(a)].ordering();
+    }
     elim_[std::size_t(a)].build(nv_, rows);
     d_[std::size_t(a)] = Eigen::VectorXd::Zero(Eigen::Index(rows.size()));
     assembler_[std::size_t(a)].build(F_, 1, {&elim_[std::size_t(a)], nullptr});
     assembler_[std::size_t(a)].assemble(laplacianBlocks_, reduced_[std::size_t(a)]);
     if (elim_[std::size_t(a)].freeCount() == 0) continue;
-    if (auto s = chol_[std::size_t(a)].compute(reduced_[std::size_t(a)]); !s) {
+    analyzeReduced(a, lastFree, lastOrder);
+    if (auto s = chol_[std::size_t(a)].factorize(reduced_[std::size_t(a)]); !s) {
       return Error{ErrorCode::BadInput, "the constrained Poisson system is singular"};
     }
   }

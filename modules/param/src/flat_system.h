@@ -44,6 +44,8 @@ class ReducedAssembler {
 
 class FlatSystem {
  public:
+  /// The order of fresh analyses (see InjectiveOptions::ordering); before setMesh.
+  void setOrdering(FactorOrdering ordering) { chol_ = {SparseCholesky(ordering), SparseCholesky(ordering)}; }
   /// Checks the mesh (disc) and keeps frames; BadInput with the reason.
   Status setMesh(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F);
   /// Eliminates the constraints (plus a gauge vertex per axis when nothing pins translation)
@@ -87,6 +89,10 @@ class FlatSystem {
   [[nodiscard]] int analyzeCount() const { return chol_[0].analyzeCount() + chol_[1].analyzeCount(); }
 
  private:
+  /// Symbolic analysis of reduced_[axis]: the last order (over lastFree's variables) adapted
+  /// to the new pattern, or a fresh one.
+  void analyzeReduced(int axis, const std::vector<int>& lastFree, const std::vector<int>& lastOrder);
+
   int nv_ = 0;
   Eigen::MatrixX3i F_;
   TriangleFrames frames_;
@@ -94,6 +100,10 @@ class FlatSystem {
   std::array<ConstraintElimination, 2> elim_;
   std::array<ReducedAssembler, 2> assembler_;
   std::array<SparseCholesky, 2> chol_;
+  // Per axis: the factor fill of the last fresh (minimum-degree) order, and each vertex's
+  // degree in the last reduced pattern (0 for a pivot); see analyzeReduced.
+  std::array<double, 2> freshFill_{0, 0};
+  std::array<std::vector<int>, 2> vertexDegree_;
   std::array<SpMat, 2> reduced_;
   std::array<Eigen::VectorXd, 2> d_;
   std::array<int, 2> gaugeRow_{-1, -1};

@@ -452,6 +452,7 @@ int InjectiveSolver::analyzeCount() const { return impl_->chol.analyzeCount(); }
 Status InjectiveSolver::analyze(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, const FlatConstraints& constraints) {
   impl_->ready = false;
   if (auto s = impl_->options.Check(); !s) return s;
+  impl_->system.setOrdering(impl_->options.ordering);
   if (auto s = impl_->system.setMesh(V, F); !s) return s;
   impl_->V = V;
   return setConstraints(constraints);

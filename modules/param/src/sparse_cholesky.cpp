@@ -12,9 +12,39 @@ namespace recto::param::detail {
 // 500k-triangle sheet: 5.1 → 3.8 s).
 constexpr Eigen::Index kSupernodalAbove = 100000;
 
+// Eigen's CHOLMOD wrapper with the symbolic analysis for a given order (cholmod_analyze_p).
+template <typename Matrix>
+class Cholmod : public Eigen::CholmodDecomposition<Matrix, Eigen::Lower> {
+ public:
+  void analyzePatternInOrder(const Matrix& A, std::vector<int>& order) {
+    if (this->m_cholmodFactor != nullptr) {
+      cholmod_free_factor(&this->m_cholmodFactor, &this->cholmod());
+      this->m_cholmodFactor = nullptr;
+    }
+    cholmod_common& c = this->cholmod();
+    const int methods = c.nmethods, method = c.method[0].ordering;
+    c.nmethods = 1;
+    c.method[0].ordering = CHOLMOD_GIVEN;
+    cholmod_sparse view = Eigen::viewAsCholmod(A.template selfadjointView<Eigen::Lower>());
+    this->m_cholmodFactor = cholmod_analyze_p(&view, order.data(), nullptr, 0, &c);
+    c.nmethods = methods;
+    c.method[0].ordering = method;
+    this->m_isInitialized = true;
+    this->m_info = this->m_cholmodFactor != nullptr ? Eigen::Success : Eigen::InvalidInput;
+    this->m_analysisIsOk = this->m_cholmodFactor != nullptr;
+    this->m_factorizationIsOk = false;
+  }
+  [[nodiscard]] std::vector<int> order() const {
+    if (this->m_cholmodFactor == nullptr) return {};
+    const int* perm = static_cast<const int*>(this->m_cholmodFactor->Perm);
+    return std::vector<int>(perm, perm + this->m_cholmodFactor->n);
+  }
+  [[nodiscard]] double factorNonZeros() const { return const_cast<Cholmod*>(this)->cholmod().lnz; }
+};
+
 template <typename Scalar>
 struct BasicSparseCholesky<Scalar>::Impl {
-  Eigen::CholmodDecomposition<Matrix, Eigen::Lower> chol;
+  Cholmod<Matrix> chol;
   explicit Impl(FactorOrdering ordering) {
     // Failures come back as Status; CHOLMOD must not print to the user's terminal.
     chol.cholmod().print = 0;
@@ -51,6 +81,29 @@ void BasicSparseCholesky<Scalar>::analyze(const Matrix& A) {
   inner_.assign(A.innerIndexPtr(), A.innerIndexPtr() + A.nonZeros());
   analyzed_ = true;
   ++analyzeCount_;
+}
+
+template <typename Scalar>
+void BasicSparseCholesky<Scalar>::analyze(const Matrix& A, std::vector<int> order) {
+  RECTO_CHECK(A.rows() == A.cols() && A.isCompressed(), "SparseCholesky needs a square compressed matrix");
+  RECTO_CHECK(Eigen::Index(order.size()) == A.rows(), "SparseCholesky::analyze: the order must list every unknown");
+  impl_->chol.setMode(A.rows() > kSupernodalAbove ? Eigen::CholmodSupernodalLLt : Eigen::CholmodSimplicialLLt);
+  impl_->chol.analyzePatternInOrder(A, order);
+  RECTO_CHECK(impl_->chol.info() == Eigen::Success, "SparseCholesky::analyze: the order is not a permutation");
+  outer_.assign(A.outerIndexPtr(), A.outerIndexPtr() + A.outerSize() + 1);
+  inner_.assign(A.innerIndexPtr(), A.innerIndexPtr() + A.nonZeros());
+  analyzed_ = true;
+  ++analyzeCount_;
+}
+
+template <typename Scalar>
+std::vector<int> BasicSparseCholesky<Scalar>::ordering() const {
+  return analyzed_ ? impl_->chol.order() : std::vector<int>{};
+}
+
+template <typename Scalar>
+double BasicSparseCholesky<Scalar>::factorNonZeros() const {
+  return impl_->chol.factorNonZeros();
 }
 
 template <typename Scalar>

@@ -32,6 +32,14 @@ class BasicSparseCholesky {
 
   /// Symbolic analysis (fill-reducing ordering, elimination tree) of A's pattern.
   void analyze(const Matrix& A);
+  /// Symbolic analysis of A's pattern with a given fill-reducing order (order[k]: the unknown
+  /// eliminated k-th), skipping the ordering step: for a pattern that changed a little, the
+  /// last order (ordering()) adapted to it is cheaper than a new one.
+  void analyze(const Matrix& A, std::vector<int> order);
+  /// The fill-reducing order of the last analysis (empty before one).
+  [[nodiscard]] std::vector<int> ordering() const;
+  /// Nonzeros of the factor of the last analysis.
+  [[nodiscard]] double factorNonZeros() const;
   /// Numeric factorization; A must have the analysed pattern. BadInput when A is not
   /// positive definite (a singular or indefinite system).
   Status factorize(const Matrix& A);

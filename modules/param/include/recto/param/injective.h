@@ -18,6 +18,7 @@
 
 #include "recto/core/job_context.h"
 #include "recto/core/result.h"
+#include "recto/param/factor_ordering.h"
 #include "recto/param/flat_constraints.h"
 #include "recto/param/solve_report.h"
 
@@ -42,6 +43,11 @@ struct InjectiveOptions {
   int zeroedTargetRounds = 8;
   /// The result is rejected as degenerate when some det J_t ≤ minDeterminant · median |det T|.
   double minDeterminant = 1e-10;
+  /// The order of the constrained systems' factorizations. An edit that adds a line reuses
+  /// the last order adapted to the new pattern (a fresh one only when that fills too much),
+  /// so an editor gains from nested dissection's lower fill without paying its analysis per
+  /// edit; one-shot solves keep minimum degree's cheap analysis.
+  FactorOrdering ordering = FactorOrdering::MinimumDegree;
   [[nodiscard]] Status Check() const;
 };
 

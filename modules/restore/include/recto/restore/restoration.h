@@ -35,7 +35,9 @@ namespace recto::restore {
 /// Options of Restorer.
 struct RestoreOptions {
   JacobianFieldOptions field;        ///< λ of the harmonic weights
-  param::InjectiveOptions injective; ///< barrier and Newton settings of the inversion
+  /// Barrier and Newton settings of the inversion; nested dissection, as the restorer is
+  /// re-solved on every edit.
+  param::InjectiveOptions injective{.ordering = param::FactorOrdering::NestedDissection};
   [[nodiscard]] Status Check() const;
 };
 
