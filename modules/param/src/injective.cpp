@@ -340,6 +340,14 @@ struct InjectiveSolver::Impl {
     return J;
   }
 
+  // Some det J_t inside the barrier's reach (below barrierThreshold · s_t).
+  bool barrierActive(const Eigen::MatrixX2d& uv) const {
+    for (Eigen::Index t = 0; t < F().rows(); ++t) {
+      if (jacobian(uv, t).determinant() < options.barrierThreshold * s[std::size_t(t)]) return true;
+    }
+    return false;
+  }
+
   // Every det J_t > 0 (the barrier energy is finite).
   bool flipFree(const Eigen::MatrixX2d& uv) const { return uv.allFinite() && std::isfinite(energy(uv)); }
 
@@ -547,7 +555,11 @@ Result<InjectiveResult> InjectiveSolver::Impl::run(const Eigen::MatrixX2d* start
 
   int iterations = 0, slow = 0;
   double lastDecrement = 0;
-  for (; iterations < options.maxIterations; ++iterations) {
+  // The linear solution minimises the data term on the constraint set; where no triangle is
+  // within the barrier's reach the barrier is zero and flat there, so it is the optimum and
+  // a Newton step would only confirm it (at the cost of two back-substitutions).
+  const bool optimal = r.start == InjectiveStart::LinearSolution && !barrierActive(uv);
+  for (; !optimal && iterations < options.maxIterations; ++iterations) {
     if (context.stopRequested()) return Error{ErrorCode::Cancelled, "injective inversion cancelled"};
     auto step = newtonStep(uv, gradientScale);
     if (!step) return step.error();
