@@ -197,8 +197,9 @@ Result<DirectionFieldResult> DirectionFieldSolver::solve(const Eigen::MatrixX3d&
   for (int f = 0; f < nf; ++f) {
     const Complex z = m.slot[std::size_t(f)] >= 0 ? c(m.slot[std::size_t(f)]) : x(f);
     r.magnitude(f) = std::abs(z);
-    const double angle = std::arg(z) / n;
-    r.directions.row(f) = std::cos(angle) * m.frames.e1.row(f) + std::sin(angle) * m.frames.e2.row(f);
+    Complex w = r.magnitude(f) > 0 ? z / r.magnitude(f) : Complex(1, 0);
+    if (n > 1) w = std::polar(1.0, std::arg(z) / n);  // a representative n-th root
+    r.directions.row(f) = w.real() * m.frames.e1.row(f) + w.imag() * m.frames.e2.row(f);
   }
   r.report.iterations = 1;
   r.report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
