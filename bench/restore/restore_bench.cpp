@@ -171,6 +171,9 @@ int main(int argc, char** argv) {
   std::printf("| Restorer::create (hole filling, frames, weights) | %.1f | 1 |\n", createMs);
   std::printf("| first solve (cold: fields + injective inversion) | %.1f | 1 |\n", firstMs);
   std::printf("| add one line + re-solve (warm) | %.1f | %zu |\n", median(warm), warm.size());
+  // The slowest edit shows the occasional fresh fill-reducing order (flat_system.cpp).
+  std::printf("|   slowest of these edits | %.1f | %zu |\n", warm.empty() ? 0.0 : *std::max_element(warm.begin(), warm.end()),
+              warm.size());
   std::printf("|   of which γ field | %.1f | %zu |\n", median(warmField), warmField.size());
   std::printf("|   of which injective inversion | %.1f | %zu |\n", median(warmInversion), warmInversion.size());
   std::printf("| same constraints, cold solve on a fresh Restorer (reference) | %.1f | %zu |\n", median(cold), cold.size());
