@@ -100,7 +100,7 @@ class FlatSystem {
   std::array<ConstraintElimination, 2> elim_;
   std::array<ReducedAssembler, 2> assembler_;
   std::array<SparseCholesky, 2> chol_;
-  // Per axis: the factor fill of the last fresh (minimum-degree) order, and each vertex's
+  // Per axis: the factor fill of the last fresh order (chol_'s ordering), and each vertex's
   // degree in the last reduced pattern (0 for a pivot); see analyzeReduced.
   std::array<double, 2> freshFill_{0, 0};
   std::array<std::vector<int>, 2> vertexDegree_;
