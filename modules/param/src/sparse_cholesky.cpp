@@ -74,22 +74,24 @@ BasicSparseCholesky<Scalar>& BasicSparseCholesky<Scalar>::operator=(BasicSparseC
 
 template <typename Scalar>
 void BasicSparseCholesky<Scalar>::analyze(const Matrix& A) {
-  RECTO_CHECK(A.rows() == A.cols() && A.isCompressed(), "SparseCholesky needs a square compressed matrix");
-  impl_->chol.setMode(A.rows() > kSupernodalAbove ? Eigen::CholmodSupernodalLLt : Eigen::CholmodSimplicialLLt);
-  impl_->chol.analyzePattern(A);
-  outer_.assign(A.outerIndexPtr(), A.outerIndexPtr() + A.outerSize() + 1);
-  inner_.assign(A.innerIndexPtr(), A.innerIndexPtr() + A.nonZeros());
-  analyzed_ = true;
-  ++analyzeCount_;
+  analyzeWith(A, [&] { impl_->chol.analyzePattern(A); });
 }
 
 template <typename Scalar>
 void BasicSparseCholesky<Scalar>::analyze(const Matrix& A, std::vector<int> order) {
-  RECTO_CHECK(A.rows() == A.cols() && A.isCompressed(), "SparseCholesky needs a square compressed matrix");
   RECTO_CHECK(Eigen::Index(order.size()) == A.rows(), "SparseCholesky::analyze: the order must list every unknown");
+  analyzeWith(A, [&] {
+    impl_->chol.analyzePatternInOrder(A, order);
+    RECTO_CHECK(impl_->chol.info() == Eigen::Success, "SparseCholesky::analyze: the order is not a permutation");
+  });
+}
+
+template <typename Scalar>
+template <typename Analysis>
+void BasicSparseCholesky<Scalar>::analyzeWith(const Matrix& A, Analysis&& analysis) {
+  RECTO_CHECK(A.rows() == A.cols() && A.isCompressed(), "SparseCholesky needs a square compressed matrix");
   impl_->chol.setMode(A.rows() > kSupernodalAbove ? Eigen::CholmodSupernodalLLt : Eigen::CholmodSimplicialLLt);
-  impl_->chol.analyzePatternInOrder(A, order);
-  RECTO_CHECK(impl_->chol.info() == Eigen::Success, "SparseCholesky::analyze: the order is not a permutation");
+  analysis();
   outer_.assign(A.outerIndexPtr(), A.outerIndexPtr() + A.outerSize() + 1);
   inner_.assign(A.innerIndexPtr(), A.innerIndexPtr() + A.nonZeros());
   analyzed_ = true;

@@ -55,6 +55,10 @@ class BasicSparseCholesky {
   [[nodiscard]] DenseMatrix solve(const DenseMatrix& b) const;
 
  private:
+  /// Mode by size, `analysis` (one CHOLMOD analysis), then the pattern kept for samePattern.
+  template <typename Analysis>
+  void analyzeWith(const Matrix& A, Analysis&& analysis);
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
   std::vector<int> outer_, inner_;
