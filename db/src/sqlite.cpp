@@ -50,6 +50,11 @@ Statement& Statement::bindNull(int index) {
   return *this;
 }
 
+Statement& Statement::bindBlob(int index, const void* data, std::size_t bytes) {
+  check(sqlite3_bind_blob64(stmt_, index, data, sqlite3_uint64(bytes), SQLITE_TRANSIENT), "bind");
+  return *this;
+}
+
 bool Statement::step() {
   const int rc = sqlite3_step(stmt_);
   if (rc == SQLITE_ROW) return true;
@@ -74,6 +79,10 @@ double Statement::real(int column) const { return sqlite3_column_double(stmt_, c
 std::string Statement::text(int column) const {
   const auto* p = reinterpret_cast<const char*>(sqlite3_column_text(stmt_, column));
   return p != nullptr ? std::string(p, std::size_t(sqlite3_column_bytes(stmt_, column))) : std::string();
+}
+std::vector<std::uint8_t> Statement::blob(int column) const {
+  const auto* p = static_cast<const std::uint8_t*>(sqlite3_column_blob(stmt_, column));
+  return p != nullptr ? std::vector<std::uint8_t>(p, p + sqlite3_column_bytes(stmt_, column)) : std::vector<std::uint8_t>();
 }
 std::optional<double> Statement::optionalReal(int column) const {
   return isNull(column) ? std::nullopt : std::optional<double>(real(column));

@@ -4,10 +4,12 @@
 #include <functional>
 #include <optional>
 #include <regex>
+#include <set>
 
 #include "recto/capture/image_probe.h"
 #include "recto/core/child_process.h"
 #include "recto/core/log.h"
+#include "recto/reconstruct/colmap_database.h"
 
 namespace recto::reconstruct {
 namespace fs = std::filesystem;
@@ -68,6 +70,80 @@ int countImages(const fs::path& folder) {
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(folder, ec)) n += e.is_regular_file() && capture::looksLikeImageFile(e.path());
   return n;
+}
+
+// The model with most cameras among the folders COLMAP's mapper wrote under `sparse`.
+Status keepLargestModel(const fs::path& sparse, SfmResult& result) {
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(sparse, ec)) {
+    if (!entry.is_directory()) continue;
+    auto model = readColmapModel(entry.path());
+    if (!model) return model.error();
+    if (model->cameras.size() > result.model.cameras.size()) {
+      result.model = std::move(model).value();
+      result.modelFolder = entry.path();
+    }
+  }
+  if (ec) return Error{ErrorCode::Io, "cannot list " + sparse.string() + ": " + ec.message()};
+  return {};
+}
+
+// The photographs the mapper left out get affine-simulated features in place of COLMAP's,
+// are matched again (COLMAP skips the pairs whose matches are kept), registered into the
+// model and bundle-adjusted with it. Returns how many more images the model holds.
+Result<int> rescueUnregistered(const fs::path& imageFolder, const fs::path& runFolder, const fs::path& database,
+                               const Step& matching, double begin, const std::string& threads, SfmResult& result,
+                               const SfmOptions& options, const fs::path& logFile, const JobContext& context) {
+  auto ids = readColmapImageIds(database);
+  if (!ids) return ids.error();
+  std::set<std::string> registered;
+  for (const Camera& c : result.model.cameras) registered.insert(c.imageName);
+  std::vector<std::pair<std::string, int>> missing;
+  for (const auto& [name, id] : *ids) {
+    if (!registered.contains(name)) missing.emplace_back(name, id);
+  }
+  if (missing.empty()) return 0;
+  const double share = 1.0 - begin;  // from the mapper's end to the run's
+  for (std::size_t k = 0; k < missing.size(); ++k) {
+    const auto& [name, id] = missing[k];
+    context.progress(begin + share * 0.4 * double(k) / double(missing.size()), "affine features of " + name);
+    auto features = detectAffineFeatures(imageFolder / name, options.rescueFeatures, context);
+    if (!features) return features.error();
+    log::info("reconstruct", name + " was left out by the mapper; " + std::to_string(features->frames.rows()) +
+                                 " affine-simulated features replace its SIFT features");
+    if (auto s = replaceColmapFeatures(database, id, *features); !s) return s.error();
+  }
+  const fs::path rescued = runFolder / "sparse-rescued";
+  std::error_code ec;
+  fs::remove_all(rescued, ec);
+  fs::create_directories(rescued, ec);
+  if (ec) return Error{ErrorCode::Io, "cannot create " + rescued.string() + ": " + ec.message()};
+  // One physical point yields near-twin features in several simulated views, which a cross
+  // check would discard; the ratio test and the geometric verification remain.
+  std::vector<std::string> matchArguments = matching.arguments;
+  matchArguments.insert(matchArguments.end(), {"--SiftMatching.cross_check", "0"});
+  const std::vector<Step> steps = {
+      {"matching of the left-out images", matching.command, matchArguments, begin + share * 0.4,
+       begin + share * 0.7, matching.progressOf},
+      {"registration of the left-out images", "image_registrator",
+       {"--database_path", database.string(), "--input_path", result.modelFolder.string(), "--output_path",
+        rescued.string(), "--Mapper.num_threads", threads},
+       begin + share * 0.7, begin + share * 0.8, [](const std::string&) { return std::nullopt; }},
+      {"bundle adjustment", "bundle_adjuster",
+       {"--input_path", rescued.string(), "--output_path", rescued.string()},
+       begin + share * 0.8, 1.0, [](const std::string&) { return std::nullopt; }},
+  };
+  for (const Step& step : steps) {
+    if (context.stopRequested()) return Error{ErrorCode::Cancelled, "structure from motion cancelled"};
+    if (auto s = runStep(step, options, logFile, context); !s) return s.error();
+  }
+  auto model = readColmapModel(rescued);
+  if (!model) return model.error();
+  const int gained = int(model->cameras.size()) - int(result.model.cameras.size());
+  if (gained <= 0) return 0;
+  result.model = std::move(model).value();
+  result.modelFolder = rescued;
+  return gained;
 }
 
 }  // namespace
@@ -162,7 +238,7 @@ Result<SfmResult> runColmapSfm(const fs::path& imageFolder, const fs::path& runF
       {"mapping", "mapper",
        {"--database_path", database.string(), "--image_path", imageFolder.string(), "--output_path",
         (runFolder / "sparse").string(), "--Mapper.num_threads", threads},
-       0.6, 1.0,
+       0.6, options.rescueUnregistered ? 0.8 : 1.0,
        [inputImages](const std::string& line) -> std::optional<double> {
          static const std::regex re(R"(Registering image #\d+ \((\d+)\))");
          std::smatch m;
@@ -186,14 +262,14 @@ Result<SfmResult> runColmapSfm(const fs::path& imageFolder, const fs::path& runF
   // COLMAP may split the scene into several models; keep the one with most cameras.
   SfmResult result;
   result.inputImages = inputImages;
-  for (const auto& entry : fs::directory_iterator(runFolder / "sparse", ec)) {
-    if (!entry.is_directory()) continue;
-    auto model = readColmapModel(entry.path());
-    if (!model) return model.error();
-    if (model->cameras.size() > result.model.cameras.size()) {
-      result.model = std::move(model).value();
-      result.modelFolder = entry.path();
-    }
+  if (auto s = keepLargestModel(runFolder / "sparse", result); !s) return s.error();
+  if (options.rescueUnregistered && !result.model.cameras.empty() && int(result.model.cameras.size()) < inputImages) {
+    auto rescued = rescueUnregistered(imageFolder, runFolder, database, steps[1], steps[2].end, threads, result, options, logFile,
+                                      context);
+    if (!rescued && rescued.error().code == ErrorCode::Cancelled) return rescued.error();
+    // A failed rescue costs the left-out images, not the run: the mapper's model stands.
+    if (!rescued) log::warning("reconstruct", "rescue of the left-out images failed: " + rescued.error().message);
+    else result.rescuedImages = *rescued;
   }
   result.registeredImages = int(result.model.cameras.size());
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -203,7 +279,8 @@ Result<SfmResult> runColmapSfm(const fs::path& imageFolder, const fs::path& runF
                                           " photographs (do they overlap and show one scene?) — see " + logFile.string()};
   }
   log::info("reconstruct", "registered " + std::to_string(result.registeredImages) + " of " +
-                               std::to_string(inputImages) + " images");
+                               std::to_string(inputImages) + " images (" + std::to_string(result.rescuedImages) +
+                               " by affine features)");
   context.progress(1.0, "structure from motion done");
   return result;
 }

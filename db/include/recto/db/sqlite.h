@@ -47,6 +47,8 @@ class Statement {
   Statement& bind(int index, const char* value) { return bind(index, std::string_view(value)); }
   Statement& bind(int index, const std::string& value) { return bind(index, std::string_view(value)); }
   Statement& bindNull(int index);
+  /// Binds raw bytes (a BLOB), copied.
+  Statement& bindBlob(int index, const void* data, std::size_t bytes);
   template <typename T>
   Statement& bind(int index, const std::optional<T>& value) {
     return value ? bind(index, *value) : bindNull(index);
@@ -64,6 +66,8 @@ class Statement {
   [[nodiscard]] int int32(int column) const { return static_cast<int>(int64(column)); }
   [[nodiscard]] double real(int column) const;
   [[nodiscard]] std::string text(int column) const;
+  /// A BLOB column's bytes (empty for NULL).
+  [[nodiscard]] std::vector<std::uint8_t> blob(int column) const;
   [[nodiscard]] std::optional<double> optionalReal(int column) const;
   [[nodiscard]] std::optional<std::int64_t> optionalInt64(int column) const;
 

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "recto/core/job_context.h"
+#include "recto/reconstruct/affine_features.h"
 #include "recto/core/result.h"
 #include "recto/reconstruct/camera.h"
 #include "recto/reconstruct/colmap_model.h"
@@ -37,6 +38,11 @@ struct SfmOptions {
   int threads = 0;
   /// Fewer registered images than this is a failure (default 3).
   int minRegisteredImages = 3;
+  /// Photographs the mapper left out get affine-simulated SIFT features, are matched again
+  /// and registered into the model, which is then bundle-adjusted (default true).
+  bool rescueUnregistered = true;
+  /// The features of that rescue.
+  AffineFeatureOptions rescueFeatures;
   [[nodiscard]] Status Check() const;
 };
 
@@ -46,11 +52,13 @@ struct SfmResult {
   std::filesystem::path modelFolder;   ///< runFolder/sparse/0 (binary model)
   int inputImages = 0;
   int registeredImages = 0;
+  int rescuedImages = 0;                ///< registered only by the affine-feature rescue
   double seconds = 0.0;
 };
 
 /// Runs COLMAP on the photographs in `imageFolder`, writing database, sparse/ and log/ under
-/// `runFolder`. Errors say which step failed and where the log is: colmap missing (NotFound),
+/// `runFolder`; images the mapper leaves out are rescued as SfmOptions::rescueUnregistered
+/// says. Errors say which step failed and where the log is: colmap missing (NotFound),
 /// crashed or failed (Internal), registered too few images (BadInput).
 Result<SfmResult> runColmapSfm(const std::filesystem::path& imageFolder, const std::filesystem::path& runFolder,
                                const SfmOptions& options, const JobContext& context);

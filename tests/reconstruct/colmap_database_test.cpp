@@ -1,0 +1,131 @@
+// Recto's edits of COLMAP's database, checked with COLMAP itself: features replaced for one
+// image are stored as given, its matches are gone, and COLMAP's matcher redoes just those pairs.
+#include "recto/reconstruct/colmap_database.h"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <fstream>
+
+#include "recto/core/child_process.h"
+#include "recto/db/sqlite.h"
+#include "recto/reconstruct/affine_features.h"
+#include "test_support.h"
+
+namespace recto::reconstruct {
+namespace {
+namespace fs = std::filesystem;
+
+void colmap(const std::vector<std::string>& arguments, const fs::path& log) {
+  ChildProcessOptions child;
+  child.program = "colmap";
+  child.arguments = arguments;
+  child.environment["QT_QPA_PLATFORM"] = "offscreen";
+  child.logFile = log;
+  auto result = runChildProcess(child, nullptr, JobContext::none());
+  ASSERT_TRUE(result.isOk()) << result.error().message;
+  ASSERT_EQ(result->exitCode, 0) << result->lastLines;
+}
+
+// Verified matches per pair as (smaller image id, larger image id) → inlier count.
+std::map<std::pair<int, int>, int> verifiedPairs(const fs::path& database) {
+  db::Database d(database, false);
+  std::map<std::pair<int, int>, int> pairs;
+  auto select = d.prepare("SELECT pair_id, rows FROM two_view_geometries");
+  while (select.step()) {
+    const std::int64_t id = select.int64(0);
+    pairs[{int(id / 2147483647), int(id % 2147483647)}] = select.int32(1);
+  }
+  return pairs;
+}
+
+class ColmapDatabase : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!programAvailable("colmap")) GTEST_SKIP() << "colmap is not installed";
+    auto data = test::sharedData();
+    if (!data) GTEST_SKIP() << "../shared/data is absent";
+    fs::create_directories(dir / "images");
+    for (const char* name : {"kermit000.jpg", "kermit001.jpg", "kermit002.jpg"}) {
+      fs::copy_file(*data / "multiview/kermit/images" / name, dir / "images" / name);
+    }
+    database = dir / "colmap.db";
+    colmap({"feature_extractor", "--database_path", database.string(), "--image_path", (dir / "images").string(),
+            "--SiftExtraction.use_gpu", "0"},
+           dir / "colmap.log");
+    colmap({"exhaustive_matcher", "--database_path", database.string(), "--SiftMatching.use_gpu", "0"},
+           dir / "colmap.log");
+  }
+  test::TempDir dir;
+  fs::path database;
+};
+
+TEST_F(ColmapDatabase, ReplacedFeaturesAreStoredAndRematchedByColmap) {
+  auto ids = readColmapImageIds(database);
+  ASSERT_TRUE(ids.isOk()) << ids.error().message;
+  ASSERT_EQ(ids->size(), 3u);
+  const int id = ids->at("kermit001.jpg");
+  ASSERT_EQ(verifiedPairs(database).size(), 3u);
+
+  auto features = detectAffineFeatures(dir / "images" / "kermit001.jpg", {}, JobContext::none());
+  ASSERT_TRUE(features.isOk()) << features.error().message;
+  ASSERT_TRUE(replaceColmapFeatures(database, id, *features).isOk());
+
+  {
+    db::Database d(database, false);
+    auto keypoints = d.prepare("SELECT rows, cols, data FROM keypoints WHERE image_id = ?1");
+    keypoints.bind(1, id);
+    ASSERT_TRUE(keypoints.step());
+    EXPECT_EQ(keypoints.int64(0), features->frames.rows());
+    EXPECT_EQ(keypoints.int32(1), 6);
+    const auto bytes = keypoints.blob(2);
+    ASSERT_EQ(bytes.size(), std::size_t(features->frames.size()) * sizeof(float));
+    EXPECT_EQ(std::memcmp(bytes.data(), features->frames.data(), bytes.size()), 0);
+    auto descriptors = d.prepare("SELECT rows, cols, data FROM descriptors WHERE image_id = ?1");
+    descriptors.bind(1, id);
+    ASSERT_TRUE(descriptors.step());
+    EXPECT_EQ(descriptors.int64(0), features->descriptors.rows());
+    EXPECT_EQ(descriptors.int32(1), 128);
+    const auto descriptorBytes = descriptors.blob(2);
+    ASSERT_EQ(descriptorBytes.size(), std::size_t(features->descriptors.size()));
+    EXPECT_EQ(std::memcmp(descriptorBytes.data(), features->descriptors.data(), descriptorBytes.size()), 0);
+  }
+  // Only the pair without the replaced image keeps its matches.
+  const auto kept = verifiedPairs(database);
+  ASSERT_EQ(kept.size(), 1u);
+  EXPECT_NE(kept.begin()->first.first, id);
+  EXPECT_NE(kept.begin()->first.second, id);
+
+  // COLMAP reads the new features and verifies matches with them: its descriptors and ours agree.
+  colmap({"exhaustive_matcher", "--database_path", database.string(), "--SiftMatching.use_gpu", "0"},
+         dir / "colmap.log");
+  const auto again = verifiedPairs(database);
+  ASSERT_EQ(again.size(), 3u);
+  for (const auto& [pair, inliers] : again) {
+    if (pair.first == id || pair.second == id) {
+      EXPECT_GE(inliers, 100) << pair.first << "–" << pair.second;
+    }
+  }
+}
+
+TEST_F(ColmapDatabase, AMissingImageIsNotFound) {
+  ColmapFeatures none;
+  auto s = replaceColmapFeatures(database, 99, none);
+  ASSERT_FALSE(s.isOk());
+  EXPECT_EQ(s.error().code, ErrorCode::NotFound);
+  EXPECT_EQ(verifiedPairs(database).size(), 3u);  // nothing forgotten
+}
+
+TEST(ColmapDatabaseFile, MissingOrForeignFilesSaySo) {
+  test::TempDir dir;
+  auto missing = readColmapImageIds(dir / "none.db");
+  ASSERT_FALSE(missing.isOk());
+  EXPECT_EQ(missing.error().code, ErrorCode::NotFound);
+  std::ofstream(dir / "text.db") << "not a database";
+  auto foreign = readColmapImageIds(dir / "text.db");
+  ASSERT_FALSE(foreign.isOk());
+  EXPECT_EQ(foreign.error().code, ErrorCode::Corrupt);
+}
+
+}  // namespace
+}  // namespace recto::reconstruct
