@@ -32,6 +32,8 @@ Result<reconstruct::ReconstructionOptions> reconstructionOptions(const Args& arg
     options.surface.colmapExecutable = *colmap;
   }
   options.requireScale = !args.flag("allow-unscaled");
+  options.sfm.keepExifFocalLength = !args.flag("refine-focal");
+  options.sfm.rescueUnregistered = !args.flag("no-rescue");
   if (auto s = options.Check(); !s) return s.error();
   return options;
 }
@@ -45,7 +47,8 @@ nlohmann::json summaryJson(const reconstruct::ReconstructionReport& r, const std
 void printSummary(const reconstruct::ReconstructionReport& r, const std::filesystem::path& folder) {
   double total = 0;
   for (const auto& [name, seconds] : r.stepSeconds) total += seconds;
-  std::cout << r.registeredImages << " of " << r.images << " photographs registered, " << r.densePoints
+  std::cout << r.registeredImages << " of " << r.images << " photographs registered ("
+            << r.rescuedImages << " by affine features), " << r.densePoints
             << " dense points, " << r.triangles << " triangles; scale " << r.scale.mmPerUnit << " mm/unit ("
             << r.scale.method << ", ±" << r.scale.relativeUncertainty * 100 << " %); " << total << " s\n"
             << "textured sheet: " << (folder / "texture" / "folio.obj").string() << "\n";
@@ -104,7 +107,9 @@ std::vector<Command> reconstructCommands() {
         {"matcher", true, "M: auto, exhaustive or sequential (default auto)"},
         {"max-dpi", true, "D: highest texture resolution (default 600)"},
         {"colmap", true, "PATH: the colmap program (default: colmap in PATH)"},
-        {"allow-unscaled", false, "go on in model units when no colour checker is found"}},
+        {"allow-unscaled", false, "go on in model units when no colour checker is found"},
+        {"refine-focal", false, "refine the focal lengths even when EXIF gives them (default: kept)"},
+        {"no-rescue", false, "leave out the photographs COLMAP's mapper cannot register (default: affine-feature rescue)"}},
        reconstructCommand},
   };
 }

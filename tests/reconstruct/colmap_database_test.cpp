@@ -108,6 +108,22 @@ TEST_F(ColmapDatabase, ReplacedFeaturesAreStoredAndRematchedByColmap) {
   }
 }
 
+TEST_F(ColmapDatabase, FocalLengthsFromExifAreTold) {
+  // The kermit photographs carry EXIF focal lengths of a camera in COLMAP's sensor list.
+  auto fromExif = colmapFocalLengthsFromExif(database);
+  ASSERT_TRUE(fromExif.isOk()) << fromExif.error().message;
+  EXPECT_TRUE(*fromExif);
+  // Photographs without EXIF get COLMAP's guess (1.2 × the longer side), not a prior.
+  fs::create_directories(dir / "plain");
+  for (int i = 0; i < 3; ++i) test::writeUniformImage(dir / "plain" / ("p" + std::to_string(i) + ".png"), 64, 48, 90);
+  colmap({"feature_extractor", "--database_path", (dir / "plain.db").string(), "--image_path",
+          (dir / "plain").string(), "--SiftExtraction.use_gpu", "0"},
+         dir / "colmap.log");
+  auto guessed = colmapFocalLengthsFromExif(dir / "plain.db");
+  ASSERT_TRUE(guessed.isOk()) << guessed.error().message;
+  EXPECT_FALSE(*guessed);
+}
+
 TEST_F(ColmapDatabase, AMissingImageIsNotFound) {
   ColmapFeatures none;
   auto s = replaceColmapFeatures(database, 99, none);

@@ -33,6 +33,8 @@ std::string parametersJson(const reconstruct::ReconstructionOptions& o) {
   return nlohmann::json{{"camera_model", reconstruct::cameraModelName(o.sfm.cameraModel)},
                         {"matcher", int(o.sfm.matcher)},
                         {"sfm_max_image_size", o.sfm.maxImageSize},
+                        {"keep_exif_focal_length", o.sfm.keepExifFocalLength},
+                        {"rescue_unregistered", o.sfm.rescueUnregistered},
                         {"dense_max_image_size", o.dense.maxImageSize},
                         {"dense_iterations", o.dense.iterations},
                         {"dense_window_radius", o.dense.windowRadius},

@@ -36,6 +36,18 @@ Result<std::map<std::string, int>> readColmapImageIds(const fs::path& database) 
   }
 }
 
+Result<bool> colmapFocalLengthsFromExif(const fs::path& database) {
+  auto connection = open(database);
+  if (!connection) return connection.error();
+  try {
+    auto select = (*connection)->prepare("SELECT COUNT(*), COALESCE(SUM(prior_focal_length != 0), 0) FROM cameras");
+    select.step();
+    return select.int64(0) > 0 && select.int64(0) == select.int64(1);
+  } catch (const db::DbError& e) {
+    return Error{ErrorCode::Corrupt, database.string() + " is not a COLMAP database: " + e.what()};
+  }
+}
+
 Status replaceColmapFeatures(const fs::path& database, int imageId, const ColmapFeatures& features) {
   RECTO_CHECK(features.frames.rows() == features.descriptors.rows(), "one descriptor per keypoint");
   auto connection = open(database);

@@ -15,6 +15,9 @@ namespace recto::reconstruct {
 namespace fs = std::filesystem;
 namespace {
 
+// The mapper's flags that keep every camera's focal length at its EXIF value.
+const std::vector<std::string> kKeepFocal = {"--Mapper.ba_refine_focal_length", "0"};
+
 // One COLMAP command: its arguments, the share of the whole run it stands for, and how to
 // read a progress fraction off its output.
 struct Step {
@@ -92,7 +95,8 @@ Status keepLargestModel(const fs::path& sparse, SfmResult& result) {
 // are matched again (COLMAP skips the pairs whose matches are kept), registered into the
 // model and bundle-adjusted with it. Returns how many more images the model holds.
 Result<int> rescueUnregistered(const fs::path& imageFolder, const fs::path& runFolder, const fs::path& database,
-                               const Step& matching, double begin, const std::string& threads, SfmResult& result,
+                               const Step& matching, double begin, bool keepFocal, const std::string& threads,
+                               SfmResult& result,
                                const SfmOptions& options, const fs::path& logFile, const JobContext& context) {
   auto ids = readColmapImageIds(database);
   if (!ids) return ids.error();
@@ -122,7 +126,7 @@ Result<int> rescueUnregistered(const fs::path& imageFolder, const fs::path& runF
   // check would discard; the ratio test and the geometric verification remain.
   std::vector<std::string> matchArguments = matching.arguments;
   matchArguments.insert(matchArguments.end(), {"--SiftMatching.cross_check", "0"});
-  const std::vector<Step> steps = {
+  std::vector<Step> steps = {
       {"matching of the left-out images", matching.command, matchArguments, begin + share * 0.4,
        begin + share * 0.7, matching.progressOf},
       {"registration of the left-out images", "image_registrator",
@@ -133,6 +137,11 @@ Result<int> rescueUnregistered(const fs::path& imageFolder, const fs::path& runF
        {"--input_path", rescued.string(), "--output_path", rescued.string()},
        begin + share * 0.8, 1.0, [](const std::string&) { return std::nullopt; }},
   };
+  if (keepFocal) {
+    steps[1].arguments.insert(steps[1].arguments.end(), kKeepFocal.begin(), kKeepFocal.end());
+    steps[1].arguments.insert(steps[1].arguments.end(), {"--Mapper.abs_pose_refine_focal_length", "0"});
+    steps[2].arguments.insert(steps[2].arguments.end(), {"--BundleAdjustment.refine_focal_length", "0"});
+  }
   for (const Step& step : steps) {
     if (context.stopRequested()) return Error{ErrorCode::Cancelled, "structure from motion cancelled"};
     if (auto s = runStep(step, options, logFile, context); !s) return s.error();
@@ -210,7 +219,7 @@ Result<SfmResult> runColmapSfm(const fs::path& imageFolder, const fs::path& runF
   const bool exhaustive = options.matcher == MatcherKind::Exhaustive ||
                           (options.matcher == MatcherKind::Automatic && inputImages <= options.exhaustiveLimit);
 
-  const std::vector<Step> steps = {
+  std::vector<Step> steps = {
       {"feature extraction", "feature_extractor",
        {"--database_path", database.string(), "--image_path", imageFolder.string(), "--ImageReader.camera_model",
         cameraModelName(options.cameraModel), "--ImageReader.single_camera", options.singleCamera ? "1" : "0",
@@ -246,8 +255,15 @@ Result<SfmResult> runColmapSfm(const fs::path& imageFolder, const fs::path& runF
          return std::stod(m[1].str()) / double(inputImages);
        }},
   };
-  for (const Step& step : steps) {
+  bool keepFocal = false;
+  for (Step& step : steps) {
     if (context.stopRequested()) return Error{ErrorCode::Cancelled, "structure from motion cancelled"};
+    if (step.command == "mapper" && options.keepExifFocalLength) {
+      auto fromExif = colmapFocalLengthsFromExif(database);
+      if (!fromExif) return fromExif.error();
+      keepFocal = *fromExif;
+      if (keepFocal) step.arguments.insert(step.arguments.end(), kKeepFocal.begin(), kKeepFocal.end());
+    }
     if (auto s = runStep(step, options, logFile, context); !s) {
       // The mapper's own words for "no two photographs could be put together".
       if (step.command == "mapper" && s.error().message.find("failed to create sparse model") != std::string::npos) {
@@ -264,13 +280,15 @@ Result<SfmResult> runColmapSfm(const fs::path& imageFolder, const fs::path& runF
   result.inputImages = inputImages;
   if (auto s = keepLargestModel(runFolder / "sparse", result); !s) return s.error();
   if (options.rescueUnregistered && !result.model.cameras.empty() && int(result.model.cameras.size()) < inputImages) {
-    auto rescued = rescueUnregistered(imageFolder, runFolder, database, steps[1], steps[2].end, threads, result, options, logFile,
+    auto rescued = rescueUnregistered(imageFolder, runFolder, database, steps[1], steps[2].end, keepFocal, threads,
+                                      result, options, logFile,
                                       context);
     if (!rescued && rescued.error().code == ErrorCode::Cancelled) return rescued.error();
     // A failed rescue costs the left-out images, not the run: the mapper's model stands.
     if (!rescued) log::warning("reconstruct", "rescue of the left-out images failed: " + rescued.error().message);
     else result.rescuedImages = *rescued;
   }
+  result.focalLengthsKept = keepFocal;
   result.registeredImages = int(result.model.cameras.size());
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (result.registeredImages < options.minRegisteredImages) {

@@ -51,6 +51,8 @@ std::string ReconstructionReport::json() const {
       {"colmap_version", colmapVersion},
       {"images", images},
       {"registered_images", registeredImages},
+      {"rescued_images", rescuedImages},
+      {"focal_lengths", focalLengthsKept ? "kept from EXIF" : "refined"},
       {"sparse_points", sparsePoints},
       {"dense_points", densePoints},
       {"triangles", triangles},
@@ -184,6 +186,8 @@ Result<ReconstructionReport> reconstructInto(const fs::path& imageFolder, const 
   step("sfm", t0);
   report.images = sfm->inputImages;
   report.registeredImages = sfm->registeredImages;
+  report.rescuedImages = sfm->rescuedImages;
+  report.focalLengthsKept = sfm->focalLengthsKept;
   report.sparsePoints = Eigen::Index(sfm->model.points.size());
   report.reprojectionErrorPx = sfm->model.meanReprojectionError();
   SparseModel model = std::move(sfm->model);

@@ -26,6 +26,10 @@ struct ColmapFeatures {
 /// COLMAP database.
 Result<std::map<std::string, int>> readColmapImageIds(const std::filesystem::path& database);
 
+/// Whether every camera in the database has its focal length from the photographs' EXIF
+/// (COLMAP's prior_focal_length) rather than COLMAP's guess. False for an empty database.
+Result<bool> colmapFocalLengthsFromExif(const std::filesystem::path& database);
+
 /// Replaces the keypoints and descriptors of image `imageId` and deletes its matches and
 /// verified two-view geometries, in one transaction.
 Status replaceColmapFeatures(const std::filesystem::path& database, int imageId, const ColmapFeatures& features);

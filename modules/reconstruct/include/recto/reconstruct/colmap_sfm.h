@@ -36,6 +36,11 @@ struct SfmOptions {
   int maxImageSize = 3200;
   /// Threads COLMAP may use (default 0: all cores).
   int threads = 0;
+  /// When every photograph has its focal length in EXIF, keep it rather than let bundle
+  /// adjustment refine it (default true). Close-ups of a nearly flat sheet cannot tell focal
+  /// length from distance: refined, the focal lengths of the synthetic crumpled set drifted by
+  /// up to 24 % and its close-up cameras sat 10–45 mm from their true places; kept, 1–5 mm.
+  bool keepExifFocalLength = true;
   /// Fewer registered images than this is a failure (default 3).
   int minRegisteredImages = 3;
   /// Photographs the mapper left out get affine-simulated SIFT features, are matched again
@@ -53,6 +58,7 @@ struct SfmResult {
   int inputImages = 0;
   int registeredImages = 0;
   int rescuedImages = 0;                ///< registered only by the affine-feature rescue
+  bool focalLengthsKept = false;        ///< the EXIF focal lengths were kept, not refined
   double seconds = 0.0;
 };
 

@@ -58,6 +58,8 @@ struct ReconstructionReport {
   std::string colmapVersion;
   int images = 0;
   int registeredImages = 0;
+  int rescuedImages = 0;          ///< of them, registered by the affine-feature rescue
+  bool focalLengthsKept = false;  ///< EXIF focal lengths kept rather than refined
   Eigen::Index sparsePoints = 0;
   Eigen::Index densePoints = 0;
   Eigen::Index triangles = 0;
