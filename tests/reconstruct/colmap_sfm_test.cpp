@@ -114,6 +114,28 @@ TEST_F(ColmapSfm, KermitRegistersEveryImageAndMatchesTheReference) {
   EXPECT_EQ(text->points.size(), sfm->model.points.size());
 }
 
+TEST_F(ColmapSfm, APhotographOfAnotherSceneIsLeftOutAfterTheRescueTriedIt) {
+  if (!data) GTEST_SKIP() << "../shared/data is absent";
+  fs::create_directories(dir / "images");
+  for (const auto& e : fs::directory_iterator(*data / "multiview/kermit/images")) {
+    fs::copy_file(e.path(), dir / "images" / e.path().filename());
+  }
+  test::writePhoto(dir / "images" / "stranger.jpg", 640, 480, 5);
+  SfmOptions options;
+  options.threads = 2;
+  auto sfm = runColmapSfm(dir / "images", dir / "run", options, JobContext::none());
+  ASSERT_TRUE(sfm.isOk()) << sfm.error().message;
+  EXPECT_EQ(sfm->inputImages, 12);
+  EXPECT_EQ(sfm->registeredImages, 11);
+  // The rescue ran every COLMAP step (affine features, matching, registration, bundle
+  // adjustment) without an error, and found nothing to add.
+  EXPECT_TRUE(sfm->rescueRan);
+  EXPECT_EQ(sfm->rescueProblem, "");
+  EXPECT_EQ(sfm->rescuedImages, 0);
+  EXPECT_TRUE(fs::exists(dir / "run" / "sparse-rescued" / "images.bin"));
+  for (const Camera& c : sfm->model.cameras) EXPECT_NE(c.imageName, "stranger.jpg");
+}
+
 TEST_F(ColmapSfm, TooFewPhotographsIsBadInput) {
   fs::create_directories(dir / "two");
   test::writePhoto(dir / "two" / "a.jpg", 320, 240, 1);

@@ -139,7 +139,6 @@ Result<int> rescueUnregistered(const fs::path& imageFolder, const fs::path& runF
   };
   if (keepFocal) {
     steps[1].arguments.insert(steps[1].arguments.end(), kKeepFocal.begin(), kKeepFocal.end());
-    steps[1].arguments.insert(steps[1].arguments.end(), {"--Mapper.abs_pose_refine_focal_length", "0"});
     steps[2].arguments.insert(steps[2].arguments.end(), {"--BundleAdjustment.refine_focal_length", "0"});
   }
   for (const Step& step : steps) {
@@ -285,8 +284,13 @@ Result<SfmResult> runColmapSfm(const fs::path& imageFolder, const fs::path& runF
                                       context);
     if (!rescued && rescued.error().code == ErrorCode::Cancelled) return rescued.error();
     // A failed rescue costs the left-out images, not the run: the mapper's model stands.
-    if (!rescued) log::warning("reconstruct", "rescue of the left-out images failed: " + rescued.error().message);
-    else result.rescuedImages = *rescued;
+    result.rescueRan = true;
+    if (!rescued) {
+      result.rescueProblem = rescued.error().message;
+      log::warning("reconstruct", "rescue of the left-out images failed: " + result.rescueProblem);
+    } else {
+      result.rescuedImages = *rescued;
+    }
   }
   result.focalLengthsKept = keepFocal;
   result.registeredImages = int(result.model.cameras.size());

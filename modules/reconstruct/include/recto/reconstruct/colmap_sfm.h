@@ -59,6 +59,8 @@ struct SfmResult {
   int registeredImages = 0;
   int rescuedImages = 0;                ///< registered only by the affine-feature rescue
   bool focalLengthsKept = false;        ///< the EXIF focal lengths were kept, not refined
+  bool rescueRan = false;               ///< some images were left out and the rescue ran
+  std::string rescueProblem;            ///< why the rescue failed (the mapper's model stands); or empty
   double seconds = 0.0;
 };
 
