@@ -32,7 +32,7 @@ Result<reconstruct::ReconstructionOptions> reconstructionOptions(const Args& arg
     options.surface.colmapExecutable = *colmap;
   }
   options.requireScale = !args.flag("allow-unscaled");
-  options.sfm.keepExifFocalLength = !args.flag("refine-focal");
+  options.sfm.keepExifFocalLength = args.flag("keep-exif-focal");
   options.sfm.rescueUnregistered = !args.flag("no-rescue");
   if (auto s = options.Check(); !s) return s.error();
   return options;
@@ -108,7 +108,7 @@ std::vector<Command> reconstructCommands() {
         {"max-dpi", true, "D: highest texture resolution (default 600)"},
         {"colmap", true, "PATH: the colmap program (default: colmap in PATH)"},
         {"allow-unscaled", false, "go on in model units when no colour checker is found"},
-        {"refine-focal", false, "refine the focal lengths even when EXIF gives them (default: kept)"},
+        {"keep-exif-focal", false, "keep the EXIF focal lengths instead of refining them (default: refined)"},
         {"no-rescue", false, "leave out the photographs COLMAP's mapper cannot register (default: affine-feature rescue)"}},
        reconstructCommand},
   };

@@ -37,10 +37,12 @@ struct SfmOptions {
   /// Threads COLMAP may use (default 0: all cores).
   int threads = 0;
   /// When every photograph has its focal length in EXIF, keep it rather than let bundle
-  /// adjustment refine it (default true). Close-ups of a nearly flat sheet cannot tell focal
-  /// length from distance: refined, the focal lengths of the synthetic crumpled set drifted by
-  /// up to 24 % and its close-up cameras sat 10–45 mm from their true places; kept, 1–5 mm.
-  bool keepExifFocalLength = true;
+  /// adjustment refine it (default false). Close-ups of a nearly flat sheet can hardly tell
+  /// focal length from distance, and kept focal lengths put the synthetic crumpled set's
+  /// cameras closer to their true places (centre RMS 18 → 10 mm); but EXIF focal lengths are
+  /// rounded, and the sheet came out worse (75.6 % against 84.6 % within 1 mm, scale error
+  /// 1.7 % against 1.0 %), so refining stays the default.
+  bool keepExifFocalLength = false;
   /// Fewer registered images than this is a failure (default 3).
   int minRegisteredImages = 3;
   /// Photographs the mapper left out get affine-simulated SIFT features, are matched again
