@@ -52,6 +52,7 @@ std::string ReconstructionReport::json() const {
       {"images", images},
       {"registered_images", registeredImages},
       {"rescued_images", rescuedImages},
+      {"affine_feature_images", affineImages},
       {"focal_lengths", focalLengthsKept ? "kept from EXIF" : "refined"},
       {"sparse_points", sparsePoints},
       {"dense_points", densePoints},
@@ -187,6 +188,7 @@ Result<ReconstructionReport> reconstructInto(const fs::path& imageFolder, const 
   report.images = sfm->inputImages;
   report.registeredImages = sfm->registeredImages;
   report.rescuedImages = sfm->rescuedImages;
+  report.affineImages = sfm->affineImages;
   report.focalLengthsKept = sfm->focalLengthsKept;
   report.sparsePoints = Eigen::Index(sfm->model.points.size());
   report.reprojectionErrorPx = sfm->model.meanReprojectionError();

@@ -45,9 +45,13 @@ struct SfmOptions {
   bool keepExifFocalLength = false;
   /// Fewer registered images than this is a failure (default 3).
   int minRegisteredImages = 3;
-  /// Photographs the mapper left out get affine-simulated SIFT features, are matched again
-  /// and registered into the model, which is then bundle-adjusted (default true).
+  /// Affine-simulated SIFT for the photographs plain SIFT cannot tie to the rest (default
+  /// true): before mapping for the weakly matched ones (below), and after it for those the
+  /// mapper left out, which are then registered into the model and bundle-adjusted with it.
   bool rescueUnregistered = true;
+  /// A photograph whose best verified pair has fewer inliers is weakly matched (default 100;
+  /// on the synthetic crumpled set the steep close-ups have 20–44, the others 440–1500).
+  int weakImageInliers = 100;
   /// The features of that rescue.
   AffineFeatureOptions rescueFeatures;
   [[nodiscard]] Status Check() const;
@@ -61,6 +65,7 @@ struct SfmResult {
   int registeredImages = 0;
   int rescuedImages = 0;                ///< registered only by the affine-feature rescue
   bool focalLengthsKept = false;        ///< the EXIF focal lengths were kept, not refined
+  int affineImages = 0;                 ///< photographs given affine-simulated features
   bool rescueRan = false;               ///< some images were left out and the rescue ran
   std::string rescueProblem;            ///< why the rescue failed (the mapper's model stands); or empty
   double seconds = 0.0;

@@ -59,6 +59,7 @@ struct ReconstructionReport {
   int images = 0;
   int registeredImages = 0;
   int rescuedImages = 0;          ///< of them, registered by the affine-feature rescue
+  int affineImages = 0;           ///< photographs matched with affine-simulated features
   bool focalLengthsKept = false;  ///< EXIF focal lengths kept rather than refined
   Eigen::Index sparsePoints = 0;
   Eigen::Index densePoints = 0;
