@@ -127,9 +127,8 @@ TEST_F(ColmapSfm, APhotographOfAnotherSceneIsLeftOutAfterTheRescueTriedIt) {
   ASSERT_TRUE(sfm.isOk()) << sfm.error().message;
   EXPECT_EQ(sfm->inputImages, 12);
   EXPECT_EQ(sfm->registeredImages, 11);
-  // The stranger matches nothing, so it got affine features before mapping; the rescue then
-  // ran every COLMAP step (matching, registration, bundle adjustment) without an error, and
-  // found nothing to add.
+  // The mapper left the stranger out; the rescue gave it affine features and ran every COLMAP
+  // step (matching, registration, bundle adjustment) without an error, and found nothing to add.
   EXPECT_GE(sfm->affineImages, 1);
   EXPECT_TRUE(sfm->rescueRan);
   EXPECT_EQ(sfm->rescueProblem, "");

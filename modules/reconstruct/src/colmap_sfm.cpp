@@ -315,9 +315,9 @@ Result<SfmResult> runColmapSfm(const fs::path& imageFolder, const fs::path& runF
   AffineFeatureSwap swap(imageFolder, database, steps[1], options, logFile, context);
   for (Step& step : steps) {
     if (context.stopRequested()) return Error{ErrorCode::Cancelled, "structure from motion cancelled"};
-    if (step.command == "mapper" && options.rescueUnregistered) {
-      // Steep close-ups that plain SIFT barely ties to the rest get affine features before
-      // the mapper places them: registered on 20–40 matches, they land centimetres off.
+    if (step.command == "mapper" && options.rescueUnregistered && options.weakImageInliers > 0) {
+      // Steep close-ups that plain SIFT barely ties to the rest can get affine features
+      // before the mapper places them: registered on 20–40 matches, they may land far off.
       auto weak = weaklyMatched(database, options);
       if (!weak) return weak.error();
       if (auto s = swap.swap(*weak, 0.5, 0.6, "is weakly matched"); !s) return s.error();

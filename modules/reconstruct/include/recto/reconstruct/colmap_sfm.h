@@ -46,12 +46,15 @@ struct SfmOptions {
   /// Fewer registered images than this is a failure (default 3).
   int minRegisteredImages = 3;
   /// Affine-simulated SIFT for the photographs plain SIFT cannot tie to the rest (default
-  /// true): before mapping for the weakly matched ones (below), and after it for those the
-  /// mapper left out, which are then registered into the model and bundle-adjusted with it.
+  /// true): for those the mapper left out, which are then registered into the model and
+  /// bundle-adjusted with it, and before mapping for weakly matched ones (below).
   bool rescueUnregistered = true;
-  /// A photograph whose best verified pair has fewer inliers is weakly matched (default 100;
-  /// on the synthetic crumpled set the steep close-ups have 20–44, the others 440–1500).
-  int weakImageInliers = 100;
+  /// A photograph whose best verified pair has fewer inliers than this gets affine features
+  /// before mapping (default 0: none). On the synthetic crumpled set the steep close-ups
+  /// have 20–44 such inliers, the others 440–1500; with 100, the close-ups of the fold's
+  /// underside were placed within 3 mm, but IMG_0011 stayed out and the sheet came out
+  /// worse in the one run measured (81.6 % within 1 mm against 84.6 %), so it is off.
+  int weakImageInliers = 0;
   /// The features of that rescue.
   AffineFeatureOptions rescueFeatures;
   [[nodiscard]] Status Check() const;
