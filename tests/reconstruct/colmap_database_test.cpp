@@ -39,6 +39,20 @@ std::map<std::pair<int, int>, int> verifiedPairs(const fs::path& database) {
   return pairs;
 }
 
+// The row of `table` (keypoints or descriptors) for `imageId` holds `matrix`: its shape and bytes.
+template <typename Matrix>
+void expectStored(const fs::path& database, const std::string& table, int imageId, const Matrix& matrix) {
+  db::Database d(database, false);
+  auto select = d.prepare("SELECT rows, cols, data FROM " + table + " WHERE image_id = ?1");
+  select.bind(1, imageId);
+  ASSERT_TRUE(select.step()) << table;
+  EXPECT_EQ(select.int64(0), matrix.rows()) << table;
+  EXPECT_EQ(select.int64(1), matrix.cols()) << table;
+  const auto bytes = select.blob(2);
+  ASSERT_EQ(bytes.size(), std::size_t(matrix.size()) * sizeof(typename Matrix::Scalar)) << table;
+  EXPECT_EQ(std::memcmp(bytes.data(), matrix.data(), bytes.size()), 0) << table;
+}
+
 class ColmapDatabase : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -71,25 +85,8 @@ TEST_F(ColmapDatabase, ReplacedFeaturesAreStoredAndRematchedByColmap) {
   ASSERT_TRUE(features.isOk()) << features.error().message;
   ASSERT_TRUE(replaceColmapFeatures(database, id, *features).isOk());
 
-  {
-    db::Database d(database, false);
-    auto keypoints = d.prepare("SELECT rows, cols, data FROM keypoints WHERE image_id = ?1");
-    keypoints.bind(1, id);
-    ASSERT_TRUE(keypoints.step());
-    EXPECT_EQ(keypoints.int64(0), features->frames.rows());
-    EXPECT_EQ(keypoints.int32(1), 6);
-    const auto bytes = keypoints.blob(2);
-    ASSERT_EQ(bytes.size(), std::size_t(features->frames.size()) * sizeof(float));
-    EXPECT_EQ(std::memcmp(bytes.data(), features->frames.data(), bytes.size()), 0);
-    auto descriptors = d.prepare("SELECT rows, cols, data FROM descriptors WHERE image_id = ?1");
-    descriptors.bind(1, id);
-    ASSERT_TRUE(descriptors.step());
-    EXPECT_EQ(descriptors.int64(0), features->descriptors.rows());
-    EXPECT_EQ(descriptors.int32(1), 128);
-    const auto descriptorBytes = descriptors.blob(2);
-    ASSERT_EQ(descriptorBytes.size(), std::size_t(features->descriptors.size()));
-    EXPECT_EQ(std::memcmp(descriptorBytes.data(), features->descriptors.data(), descriptorBytes.size()), 0);
-  }
+  expectStored(database, "keypoints", id, features->frames);
+  expectStored(database, "descriptors", id, features->descriptors);
   // Only the pair without the replaced image keeps its matches.
   const auto kept = verifiedPairs(database);
   ASSERT_EQ(kept.size(), 1u);
