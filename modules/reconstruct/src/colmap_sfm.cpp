@@ -112,7 +112,7 @@ class AffineFeatureSwap {
     for (const auto& image : images) {
       if (!swapped_.contains(image.second)) todo.push_back(image);
     }
-    if (todo.empty()) return {};
+    if (todo.empty() && !unmatched_) return {};
     const double middle = begin + 0.6 * (end - begin);
     for (std::size_t k = 0; k < todo.size(); ++k) {
       const auto& [name, id] = todo[k];
@@ -123,12 +123,15 @@ class AffineFeatureSwap {
                                    " affine-simulated features replace its SIFT features");
       if (auto s = replaceColmapFeatures(database_, id, *features); !s) return s.error();
       swapped_.insert(id);
+      unmatched_ = true;
     }
     Step step = matching_;
     step.name = "matching with affine features";
     step.begin = middle;
     step.end = end;
-    return runStep(step, options_, logFile_, context_);
+    if (auto s = runStep(step, options_, logFile_, context_); !s) return s;
+    unmatched_ = false;
+    return {};
   }
 
   [[nodiscard]] int count() const { return int(swapped_.size()); }
@@ -140,6 +143,7 @@ class AffineFeatureSwap {
   fs::path logFile_;
   const JobContext& context_;
   std::set<int> swapped_;
+  bool unmatched_ = false;  // features swapped whose matching has not yet succeeded
 };
 
 // Before mapping: the photographs whose best verified pair has fewer than weakImageInliers
@@ -320,7 +324,11 @@ Result<SfmResult> runColmapSfm(const fs::path& imageFolder, const fs::path& runF
       // before the mapper places them: registered on 20–40 matches, they may land far off.
       auto weak = weaklyMatched(database, options);
       if (!weak) return weak.error();
-      if (auto s = swap.swap(*weak, 0.5, 0.6, "is weakly matched"); !s) return s.error();
+      if (auto s = swap.swap(*weak, 0.5, 0.6, "is weakly matched"); !s) {
+        if (s.error().code == ErrorCode::Cancelled) return s.error();
+        // The photographs keep what they had; the mapper may still place them.
+        log::warning("reconstruct", "affine features for the weakly matched images failed: " + s.error().message);
+      }
     }
     if (step.command == "mapper" && options.keepExifFocalLength) {
       auto fromExif = colmapFocalLengthsFromExif(database);
