@@ -105,19 +105,6 @@ TEST_F(ColmapDatabase, ReplacedFeaturesAreStoredAndRematchedByColmap) {
   }
 }
 
-TEST_F(ColmapDatabase, BestInliersAreEachImagesStrongestPair) {
-  auto best = readColmapBestInliers(database);
-  ASSERT_TRUE(best.isOk()) << best.error().message;
-  std::map<int, int> expected;
-  for (const auto& [pair, inliers] : verifiedPairs(database)) {
-    if (inliers == 0) continue;
-    expected[pair.first] = std::max(expected[pair.first], inliers);
-    expected[pair.second] = std::max(expected[pair.second], inliers);
-  }
-  EXPECT_EQ(*best, expected);
-  EXPECT_EQ(best->size(), 3u);
-}
-
 TEST_F(ColmapDatabase, FocalLengthsFromExifAreTold) {
   // The kermit photographs carry EXIF focal lengths of a camera in COLMAP's sensor list.
   auto fromExif = colmapFocalLengthsFromExif(database);

@@ -36,23 +36,6 @@ Result<std::map<std::string, int>> readColmapImageIds(const fs::path& database) 
   }
 }
 
-Result<std::map<int, int>> readColmapBestInliers(const fs::path& database) {
-  auto connection = open(database);
-  if (!connection) return connection.error();
-  try {
-    std::map<int, int> best;
-    auto select = (*connection)->prepare("SELECT pair_id, rows FROM two_view_geometries WHERE rows > 0");
-    while (select.step()) {
-      const std::int64_t pair = select.int64(0);
-      const int inliers = select.int32(1);
-      for (const int id : {int(pair / kMaxImages), int(pair % kMaxImages)}) best[id] = std::max(best[id], inliers);
-    }
-    return best;
-  } catch (const db::DbError& e) {
-    return Error{ErrorCode::Corrupt, database.string() + " is not a COLMAP database: " + e.what()};
-  }
-}
-
 Result<bool> colmapFocalLengthsFromExif(const fs::path& database) {
   auto connection = open(database);
   if (!connection) return connection.error();

@@ -5,7 +5,6 @@
 #include <optional>
 #include <regex>
 #include <set>
-#include <tuple>
 
 #include "recto/capture/image_probe.h"
 #include "recto/core/child_process.h"
@@ -92,85 +91,14 @@ Status keepLargestModel(const fs::path& sparse, SfmResult& result) {
   return {};
 }
 
-// Affine-simulated features in place of COLMAP's for chosen photographs, then COLMAP's matcher
-// again: it skips the pairs whose matches are kept, so only those photographs' pairs are redone.
-class AffineFeatureSwap {
- public:
-  AffineFeatureSwap(const fs::path& imageFolder, const fs::path& database, const Step& matching,
-                    const SfmOptions& options, const fs::path& logFile, const JobContext& context)
-      : imageFolder_(imageFolder), database_(database), matching_(matching), options_(options), logFile_(logFile),
-        context_(context) {
-    // One physical point yields near-twin features in several simulated views, which a cross
-    // check would discard; the ratio test and the geometric verification remain.
-    matching_.arguments.insert(matching_.arguments.end(), {"--SiftMatching.cross_check", "0"});
-  }
-
-  /// Swaps the features of `images` (name, id) not swapped before and re-matches them,
-  /// reporting progress from `begin` to `end`. `why` goes into the log.
-  Status swap(const std::vector<std::pair<std::string, int>>& images, double begin, double end, const std::string& why) {
-    std::vector<std::pair<std::string, int>> todo;
-    for (const auto& image : images) {
-      if (!swapped_.contains(image.second)) todo.push_back(image);
-    }
-    if (todo.empty() && !unmatched_) return {};
-    const double middle = begin + 0.6 * (end - begin);
-    for (std::size_t k = 0; k < todo.size(); ++k) {
-      const auto& [name, id] = todo[k];
-      context_.progress(begin + (middle - begin) * double(k) / double(todo.size()), "affine features of " + name);
-      auto features = detectAffineFeatures(imageFolder_ / name, options_.rescueFeatures, context_);
-      if (!features) return features.error();
-      log::info("reconstruct", name + " " + why + "; " + std::to_string(features->frames.rows()) +
-                                   " affine-simulated features replace its SIFT features");
-      if (auto s = replaceColmapFeatures(database_, id, *features); !s) return s.error();
-      swapped_.insert(id);
-      unmatched_ = true;
-    }
-    Step step = matching_;
-    step.name = "matching with affine features";
-    step.begin = middle;
-    step.end = end;
-    if (auto s = runStep(step, options_, logFile_, context_); !s) return s;
-    unmatched_ = false;
-    return {};
-  }
-
-  [[nodiscard]] int count() const { return int(swapped_.size()); }
-
- private:
-  fs::path imageFolder_, database_;
-  Step matching_;
-  const SfmOptions& options_;
-  fs::path logFile_;
-  const JobContext& context_;
-  std::set<int> swapped_;
-  bool unmatched_ = false;  // features swapped whose matching has not yet succeeded
-};
-
-// Before mapping: the photographs whose best verified pair has fewer than weakImageInliers
-// inliers (steep close-ups), the weakest first, at most a quarter of the set.
-Result<std::vector<std::pair<std::string, int>>> weaklyMatched(const fs::path& database, const SfmOptions& options) {
-  auto ids = readColmapImageIds(database);
-  if (!ids) return ids.error();
-  auto best = readColmapBestInliers(database);
-  if (!best) return best.error();
-  std::vector<std::tuple<int, std::string, int>> weak;  // inliers, name, id
-  for (const auto& [name, id] : *ids) {
-    const int inliers = best->contains(id) ? best->at(id) : 0;
-    if (inliers < options.weakImageInliers) weak.emplace_back(inliers, name, id);
-  }
-  std::sort(weak.begin(), weak.end());
-  weak.resize(std::min(weak.size(), std::max<std::size_t>(3, ids->size() / 4)));
-  std::vector<std::pair<std::string, int>> images;
-  for (const auto& [inliers, name, id] : weak) images.emplace_back(name, id);
-  return images;
-}
-
-// After mapping: the photographs the mapper left out get affine features (if they have none
-// yet), are registered into the model and bundle-adjusted with it. Returns how many more
-// images the model holds.
-Result<int> rescueUnregistered(const fs::path& runFolder, const fs::path& database, AffineFeatureSwap& swap,
-                               double begin, bool keepFocal, const std::string& threads, SfmResult& result,
-                               const SfmOptions& options, const fs::path& logFile, const JobContext& context) {
+// The photographs the mapper left out get affine-simulated features in place of COLMAP's, are
+// matched again (COLMAP skips the pairs whose matches are kept, so only theirs are redone),
+// registered into the model and bundle-adjusted with it. Returns how many more images the
+// model holds, and counts the photographs given affine features in result.affineImages.
+Result<int> rescueUnregistered(const fs::path& imageFolder, const fs::path& runFolder, const fs::path& database,
+                               const Step& matching, double begin, bool keepFocal, const std::string& threads,
+                               SfmResult& result, const SfmOptions& options, const fs::path& logFile,
+                               const JobContext& context) {
   auto ids = readColmapImageIds(database);
   if (!ids) return ids.error();
   std::set<std::string> registered;
@@ -181,13 +109,28 @@ Result<int> rescueUnregistered(const fs::path& runFolder, const fs::path& databa
   }
   if (missing.empty()) return 0;
   const double share = 1.0 - begin;  // from the mapper's end to the run's
-  if (auto s = swap.swap(missing, begin, begin + 0.7 * share, "was left out by the mapper"); !s) return s.error();
+  for (std::size_t k = 0; k < missing.size(); ++k) {
+    const auto& [name, id] = missing[k];
+    context.progress(begin + share * 0.4 * double(k) / double(missing.size()), "affine features of " + name);
+    auto features = detectAffineFeatures(imageFolder / name, options.rescueFeatures, context);
+    if (!features) return features.error();
+    log::info("reconstruct", name + " was left out by the mapper; " + std::to_string(features->frames.rows()) +
+                                 " affine-simulated features replace its SIFT features");
+    if (auto s = replaceColmapFeatures(database, id, *features); !s) return s.error();
+    ++result.affineImages;
+  }
   const fs::path rescued = runFolder / "sparse-rescued";
   std::error_code ec;
   fs::remove_all(rescued, ec);
   fs::create_directories(rescued, ec);
   if (ec) return Error{ErrorCode::Io, "cannot create " + rescued.string() + ": " + ec.message()};
+  // One physical point yields near-twin features in several simulated views, which a cross
+  // check would discard; the ratio test and the geometric verification remain.
+  std::vector<std::string> matchArguments = matching.arguments;
+  matchArguments.insert(matchArguments.end(), {"--SiftMatching.cross_check", "0"});
   std::vector<Step> steps = {
+      {"matching with affine features", matching.command, matchArguments, begin + share * 0.4,
+       begin + share * 0.7, matching.progressOf},
       {"registration of the left-out images", "image_registrator",
        {"--database_path", database.string(), "--input_path", result.modelFolder.string(), "--output_path",
         rescued.string(), "--Mapper.num_threads", threads},
@@ -197,8 +140,8 @@ Result<int> rescueUnregistered(const fs::path& runFolder, const fs::path& databa
        begin + share * 0.8, 1.0, [](const std::string&) { return std::nullopt; }},
   };
   if (keepFocal) {
-    steps[0].arguments.insert(steps[0].arguments.end(), kKeepFocal.begin(), kKeepFocal.end());
-    steps[1].arguments.insert(steps[1].arguments.end(), {"--BundleAdjustment.refine_focal_length", "0"});
+    steps[1].arguments.insert(steps[1].arguments.end(), kKeepFocal.begin(), kKeepFocal.end());
+    steps[2].arguments.insert(steps[2].arguments.end(), {"--BundleAdjustment.refine_focal_length", "0"});
   }
   for (const Step& step : steps) {
     if (context.stopRequested()) return Error{ErrorCode::Cancelled, "structure from motion cancelled"};
@@ -250,7 +193,6 @@ Status SfmOptions::Check() const {
   if (maxImageSize < 100) return Error{ErrorCode::BadInput, "SfmOptions.maxImageSize must be at least 100"};
   if (threads < 0) return Error{ErrorCode::BadInput, "SfmOptions.threads must not be negative"};
   if (minRegisteredImages < 2) return Error{ErrorCode::BadInput, "SfmOptions.minRegisteredImages must be at least 2"};
-  if (weakImageInliers < 0) return Error{ErrorCode::BadInput, "SfmOptions.weakImageInliers must not be negative"};
   if (auto s = rescueFeatures.Check(); !s) return s;
   return {};
 }
@@ -293,7 +235,7 @@ Result<SfmResult> runColmapSfm(const fs::path& imageFolder, const fs::path& runF
        }},
       {"matching", exhaustive ? "exhaustive_matcher" : "sequential_matcher",
        {"--database_path", database.string(), "--SiftMatching.use_gpu", "0", "--SiftMatching.num_threads", threads},
-       0.3, options.rescueUnregistered ? 0.5 : 0.6,
+       0.3, 0.6,
        [](const std::string& line) -> std::optional<double> {
          static const std::regex block(R"(Matching block \[(\d+)/(\d+), (\d+)/(\d+)\])");
          static const std::regex image(R"(Matching image \[(\d+)/(\d+)\])");
@@ -316,20 +258,8 @@ Result<SfmResult> runColmapSfm(const fs::path& imageFolder, const fs::path& runF
        }},
   };
   bool keepFocal = false;
-  AffineFeatureSwap swap(imageFolder, database, steps[1], options, logFile, context);
   for (Step& step : steps) {
     if (context.stopRequested()) return Error{ErrorCode::Cancelled, "structure from motion cancelled"};
-    if (step.command == "mapper" && options.rescueUnregistered && options.weakImageInliers > 0) {
-      // Steep close-ups that plain SIFT barely ties to the rest can get affine features
-      // before the mapper places them: registered on 20–40 matches, they may land far off.
-      auto weak = weaklyMatched(database, options);
-      if (!weak) return weak.error();
-      if (auto s = swap.swap(*weak, 0.5, 0.6, "is weakly matched"); !s) {
-        if (s.error().code == ErrorCode::Cancelled) return s.error();
-        // The photographs keep what they had; the mapper may still place them.
-        log::warning("reconstruct", "affine features for the weakly matched images failed: " + s.error().message);
-      }
-    }
     if (step.command == "mapper" && options.keepExifFocalLength) {
       auto fromExif = colmapFocalLengthsFromExif(database);
       if (!fromExif) return fromExif.error();
@@ -352,8 +282,8 @@ Result<SfmResult> runColmapSfm(const fs::path& imageFolder, const fs::path& runF
   result.inputImages = inputImages;
   if (auto s = keepLargestModel(runFolder / "sparse", result); !s) return s.error();
   if (options.rescueUnregistered && !result.model.cameras.empty() && int(result.model.cameras.size()) < inputImages) {
-    auto rescued = rescueUnregistered(runFolder, database, swap, steps[2].end, keepFocal, threads, result, options, logFile,
-                                      context);
+    auto rescued = rescueUnregistered(imageFolder, runFolder, database, steps[1], steps[2].end, keepFocal, threads,
+                                      result, options, logFile, context);
     if (!rescued && rescued.error().code == ErrorCode::Cancelled) return rescued.error();
     // A failed rescue costs the left-out images, not the run: the mapper's model stands.
     result.rescueRan = true;
@@ -365,7 +295,6 @@ Result<SfmResult> runColmapSfm(const fs::path& imageFolder, const fs::path& runF
     }
   }
   result.focalLengthsKept = keepFocal;
-  result.affineImages = swap.count();
   result.registeredImages = int(result.model.cameras.size());
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (result.registeredImages < options.minRegisteredImages) {

@@ -30,9 +30,6 @@ Result<std::map<std::string, int>> readColmapImageIds(const std::filesystem::pat
 /// (COLMAP's prior_focal_length) rather than COLMAP's guess. False for an empty database.
 Result<bool> colmapFocalLengthsFromExif(const std::filesystem::path& database);
 
-/// Per image id, the most inliers of its verified pairs (images without one are absent).
-Result<std::map<int, int>> readColmapBestInliers(const std::filesystem::path& database);
-
 /// Replaces the keypoints and descriptors of image `imageId` and deletes its matches and
 /// verified two-view geometries, in one transaction.
 Status replaceColmapFeatures(const std::filesystem::path& database, int imageId, const ColmapFeatures& features);

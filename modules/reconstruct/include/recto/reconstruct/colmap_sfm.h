@@ -45,16 +45,11 @@ struct SfmOptions {
   bool keepExifFocalLength = false;
   /// Fewer registered images than this is a failure (default 3).
   int minRegisteredImages = 3;
-  /// Affine-simulated SIFT for the photographs plain SIFT cannot tie to the rest (default
-  /// true): for those the mapper left out, which are then registered into the model and
-  /// bundle-adjusted with it, and before mapping for weakly matched ones (below).
+  /// Photographs the mapper leaves out get affine-simulated SIFT features, are matched again
+  /// and registered into the model, which is then bundle-adjusted (default true). Giving them
+  /// to weakly matched close-ups before mapping was tried: IMG_0011 of the synthetic crumpled
+  /// set then stayed out and the sheet came out worse (81.6 % against 84.6 % within 1 mm).
   bool rescueUnregistered = true;
-  /// A photograph whose best verified pair has fewer inliers than this gets affine features
-  /// before mapping (default 0: none). On the synthetic crumpled set the steep close-ups
-  /// have 20–44 such inliers, the others 440–1500; with 100, the close-ups of the fold's
-  /// underside were placed within 3 mm, but IMG_0011 stayed out and the sheet came out
-  /// worse in the one run measured (81.6 % within 1 mm against 84.6 %), so it is off.
-  int weakImageInliers = 0;
   /// The features of that rescue.
   AffineFeatureOptions rescueFeatures;
   [[nodiscard]] Status Check() const;
