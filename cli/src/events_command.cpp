@@ -1,6 +1,7 @@
 // recto-cli events
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <iomanip>
 #include <iostream>
 
@@ -43,9 +44,12 @@ int listEvents(const Args& args) {
     printJson(out.dump(2));
     return kExitOk;
   }
+  // The type column is as wide as its longest entry ("reconstruct-texture"), so columns never run together.
+  std::size_t typeWidth = 12;
+  for (const auto& e : events) typeWidth = std::max(typeWidth, e.type.size() + 2);
   for (const auto& e : events) {
-    std::cout << std::left << std::setw(6) << e.id << e.utc << "  " << std::setw(12) << e.type << std::setw(9)
-              << db::toString(e.outcome) << e.message << "  [" << e.agent << "]\n";
+    std::cout << std::left << std::setw(6) << e.id << e.utc << "  " << std::setw(int(typeWidth)) << e.type
+              << std::setw(9) << db::toString(e.outcome) << e.message << "  [" << e.agent << "]\n";
   }
   return kExitOk;
 }

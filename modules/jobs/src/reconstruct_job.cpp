@@ -3,6 +3,8 @@
 #include <nlohmann/json.hpp>
 
 #include <ctime>
+#include <iomanip>
+#include <sstream>
 
 #include "recto/reconstruct/colmap_model.h"
 
@@ -54,6 +56,28 @@ std::vector<std::string> hashesUnder(const reconstruct::ReconstructionReport& re
     }
   }
   return out;
+}
+
+// One line for a step's event in the paradata log: what the step produced, and how long it took.
+std::string stepMessage(const reconstruct::ReconstructionReport& report, const std::string& step, double seconds) {
+  std::ostringstream out;
+  if (step == "sfm") {
+    out << report.registeredImages << " of " << report.images << " photographs registered";
+    if (report.rescuedImages > 0) out << " (" << report.rescuedImages << " rescued)";
+    out << ", " << report.sparsePoints << " sparse points, " << std::setprecision(3) << report.reprojectionErrorPx
+        << " px mean reprojection error";
+  } else if (step == "scale") {
+    out << report.scale.method << ", " << std::setprecision(6) << report.scale.mmPerUnit << " mm/unit";
+  } else if (step == "dense") {
+    out << report.densePoints << " dense points";
+  } else if (step == "clean") {
+    out << report.triangles << " triangles";
+  } else if (step == "texture") {
+    out << report.atlasWidth << "×" << report.atlasHeight << " atlas";
+  }
+  if (out.tellp() > 0) out << ", ";
+  out << std::fixed << std::setprecision(1) << seconds << " s";
+  return out.str();
 }
 
 }  // namespace
@@ -157,8 +181,7 @@ Result<SideReconstruction> reconstructSideInBook(db::Book& book, const std::stri
       }
       e.folioId = side->folioId;
       e.sideId = side->id;
-      e.message = name == "scale" ? report->scale.method + ", " + std::to_string(report->scale.mmPerUnit) + " mm/unit"
-                                  : std::string();
+      e.message = stepMessage(*report, name, seconds);
       catalogue.recordEvent(e);
       if (!e.outputHashes.empty()) previous = e.outputHashes;
     }
