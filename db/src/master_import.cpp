@@ -244,8 +244,13 @@ Result<ImportReport> importMasters(Book& book, const std::string& sideLabel,
     event.outcome = report.rejected == 0 && !report.cancelled ? Outcome::Success
                     : report.imported > 0                     ? Outcome::Partial
                                                               : Outcome::Failure;
+    // "imported 0 of 1" alone reads as a failure; say what happened to the files not imported.
+    std::string notImported;
+    if (report.duplicates > 0) notImported += std::to_string(report.duplicates) + " already in the book";
+    if (report.rejected > 0) notImported += (notImported.empty() ? "" : ", ") + std::to_string(report.rejected) + " rejected";
+    if (report.cancelled) notImported += notImported.empty() ? "cancelled" : ", cancelled";
     event.message = "imported " + std::to_string(report.imported) + " of " + std::to_string(files.size()) +
-                    " files into " + side->label() + (report.cancelled ? " (cancelled)" : "");
+                    " files into " + side->label() + (notImported.empty() ? "" : " (" + notImported + ")");
     report.eventId = catalogue.recordEvent(event);
     if (report.imported > 0 && side->status == SideStatus::New) catalogue.setSideStatus(side->id, SideStatus::Captured);
     tx.commit();

@@ -64,6 +64,11 @@ TEST_F(ImportFixture, DuplicatesAreSkippedAndReported) {
   EXPECT_NE(again->items[0].message.find("masters/A1r/IMG_1001.JPG"), std::string::npos) << again->items[0].message;
   EXPECT_EQ(book->catalogue().images().size(), 2u);
   EXPECT_EQ(book->catalogue().findSide("A1v")->status, SideStatus::New);
+  // The event says why nothing was imported (events are listed newest first).
+  EventFilter f;
+  f.type = "import";
+  const std::string message = book->catalogue().events(f).at(0).message;
+  EXPECT_EQ(message, "imported 0 of 3 files into A1v (3 already in the book)");
 }
 
 TEST_F(ImportFixture, BadFilesAreRejectedOneByOneAndChangeNothing) {
@@ -89,6 +94,7 @@ TEST_F(ImportFixture, BadFilesAreRejectedOneByOneAndChangeNothing) {
   EventFilter f;
   f.type = "import";
   EXPECT_EQ(book->catalogue().events(f).at(0).outcome, Outcome::Partial);
+  EXPECT_EQ(book->catalogue().events(f).at(0).message, "imported 1 of 5 files into A1r (4 rejected)");
 }
 
 TEST_F(ImportFixture, UnknownSideFailsBeforeAnyCopy) {
