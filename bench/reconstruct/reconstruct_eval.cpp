@@ -416,31 +416,52 @@ int main(int argc, char** argv) {
     }
     // Is the missed area in the run's dense cloud (then meshing or clean-up lost it)?
     if (auto cloud = mesh::readPly(run / "dense" / "fused.ply"); cloud && cloud->V.rows() > 0) {
-      std::unordered_map<std::int64_t, std::vector<Eigen::Vector3d>> cells;
+      std::unordered_map<std::int64_t, std::vector<std::pair<Eigen::Vector3d, double>>> cells;  // point, luma
+      const bool coloured = cloud->C.rows() == cloud->V.rows();
       const auto key = [](const Eigen::Vector3d& p) {
         const auto c = [](double x) { return std::int64_t(std::floor(x)) + (1 << 20); };
         return (c(p.x()) << 42) | (c(p.y()) << 21) | c(p.z());
       };
       for (Eigen::Index i = 0; i < cloud->V.rows(); ++i) {
         const Eigen::Vector3d q = aligned.block<3, 3>(0, 0) * cloud->V.row(i).transpose() + aligned.block<3, 1>(0, 3);
-        cells[key(q)].push_back(q);
+        const double luma = coloured ? 0.2126 * cloud->C(i, 0) + 0.7152 * cloud->C(i, 1) + 0.0722 * cloud->C(i, 2) : -1;
+        cells[key(q)].emplace_back(q, luma);
       }
       double inCloud = 0;
+      // Why clean-up drops what the cloud has: how dark those points are (the table test is
+      // dark and within a few edges of the table plane) and how high the true sheet is there.
+      std::vector<double> foundLuma, foundHeight;
       for (Eigen::Index v = 0; v < trueSheet->V.rows(); ++v) {
         if (!missedVertex[std::size_t(v)]) continue;
         const Eigen::Vector3d p = trueSheet->V.row(v).transpose();
         bool found = false;
+        double luma = -1;
         for (int dx = -1; dx <= 1 && !found; ++dx)
           for (int dy = -1; dy <= 1 && !found; ++dy)
             for (int dz = -1; dz <= 1 && !found; ++dz) {
               const auto it = cells.find(key(p + Eigen::Vector3d(dx, dy, dz)));
               if (it == cells.end()) continue;
-              for (const auto& q : it->second) found = found || (q - p).norm() <= 1.0;
+              for (const auto& [q, l] : it->second) {
+                if (!found && (q - p).norm() <= 1.0) found = true, luma = l;
+              }
             }
-        if (found) inCloud += areas(v);
+        if (!found) continue;
+        inCloud += areas(v);
+        foundLuma.push_back(luma);
+        foundHeight.push_back(p.z());
       }
       std::printf("of the area farther than 1 mm, %.1f %% has a dense point (dense/fused.ply) within 1 mm\n",
                   100.0 * inCloud / std::max(missed, 1e-12));
+      if (!foundLuma.empty()) {
+        const auto median = [](std::vector<double> x) {
+          std::nth_element(x.begin(), x.begin() + std::ptrdiff_t(x.size() / 2), x.end());
+          return x[x.size() / 2];
+        };
+        const auto darker = std::count_if(foundLuma.begin(), foundLuma.end(), [](double l) { return l >= 0 && l < 50; });
+        std::printf("  those dense points: median luma %.0f (%.0f %% below 50, the clean-up's table darkness); the true "
+                    "sheet there median %.2f mm above the table\n",
+                    median(foundLuma), 100.0 * double(darker) / double(foundLuma.size()), median(foundHeight));
+      }
     }
     std::printf("true sheet area seen by >= 2 true cameras: %.1f %%, of it within 1 mm of the result: %.1f %%\n",
                 100.0 * seenTwice / area, 100.0 * seenTwiceWithin / std::max(seenTwice, 1e-12));
