@@ -3,6 +3,7 @@
 // turned views change as they should. Saves a screenshot for review.
 #include <QCheckBox>
 #include <QComboBox>
+#include <QPainter>
 #include <QtTest>
 
 #include "main_window.h"
@@ -87,7 +88,14 @@ void MeshViewTest::rendersAFieldOnAFlatSheet() {
 
   viewer->colouring()->setCurrentText(QStringLiteral("anisotropy"));
   QCOMPARE(view->mode(), ui::MeshView::Mode::Field);
-  window.grab().save(QStringLiteral(RECTO_SCREENSHOT_DIR "/mesh-view-window.png"));
+  // The window's own grab leaves an OpenGL view blank under xcb: paint the view's framebuffer in.
+  view->orbit(0, -90);
+  QImage shot = window.grab().toImage();
+  {
+    QPainter painter(&shot);
+    painter.drawImage(QRect(view->mapTo(&window, QPoint(0, 0)), view->size()), view->grabFramebuffer());
+  }
+  shot.save(QStringLiteral(RECTO_SCREENSHOT_DIR "/mesh-view-window.png"));
 }
 
 void MeshViewTest::showsTheCamerasOfItsReconstruction() {

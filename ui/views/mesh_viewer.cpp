@@ -50,13 +50,18 @@ MeshViewer::MeshViewer(QWidget* parent)
   bar->addWidget(colouring_);
   bar->addWidget(cameras_);
   bar->addWidget(legend_, 1);
-  bar->addWidget(new QLabel(tr("Drag to turn, right-drag to pan, wheel to zoom, R to reset"), this));
+  // A narrow view wraps the legend rather than cutting it off; the mouse help goes below the view.
+  legend_->setWordWrap(true);
+  auto* help = new QLabel(tr("Drag to turn, right-drag to pan, wheel to zoom, R to reset"), this);
+  help->setWordWrap(true);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(4, 4, 4, 4);
   layout->addLayout(bar);
   if (canShowOpenGl()) {
     layout->addWidget(view_, 1);
+    layout->addWidget(help);
   } else {
+    help->hide();
     layout->addWidget(
         new QLabel(tr("The 3D view needs a display with OpenGL (platform: %1).").arg(QGuiApplication::platformName()), this),
         1);
