@@ -111,3 +111,46 @@ TEST(ImageProbe, FullDecodeCatchesDamageInsideTheData) {
 
 }  // namespace
 }  // namespace recto::capture
+
+namespace recto::capture {
+namespace {
+
+TEST(FocalLengthPixels, FromTheFocalPlaneResolution) {
+  // A full-frame camera (36 mm wide) writing 1600 px: 1600 / 36 px per mm, in inches as Canon does.
+  ExifData exif;
+  exif.focalLengthMm = 43.0;
+  exif.focalPlaneXResolution = 1600.0 / (36.0 / 25.4);
+  exif.focalPlaneResolutionUnit = 2;
+  exif.focalLength35mm = 43.0;
+  ASSERT_TRUE(focalLengthPixels(exif, 1600).has_value());
+  EXPECT_NEAR(*focalLengthPixels(exif, 1600), 43.0 * 1600 / 36.0, 1e-9);
+  exif.focalPlaneXResolution = 1600.0 / 36.0;  // per millimetre
+  exif.focalPlaneResolutionUnit = 4;
+  EXPECT_NEAR(*focalLengthPixels(exif, 1600), 43.0 * 1600 / 36.0, 1e-9);
+}
+
+TEST(FocalLengthPixels, FromThe35mmEquivalentOverA36mmFrame) {
+  // An APS-C body (crop 1.6): 30 mm is 48 mm equivalent, over 36 mm not COLMAP's 35.
+  ExifData exif;
+  exif.focalLength35mm = 48.0;
+  EXPECT_NEAR(*focalLengthPixels(exif, 6000), 48.0 / 36.0 * 6000, 1e-9);
+  // A resized photograph keeps the sensor's focal-plane resolution, which then disagrees with
+  // the 35 mm equivalent by far more than 10 %: the equivalent wins.
+  exif.focalLengthMm = 30.0;
+  exif.focalPlaneXResolution = 6000.0 / 22.5;  // the sensor's, per mm
+  exif.focalPlaneResolutionUnit = 4;
+  EXPECT_NEAR(*focalLengthPixels(exif, 1500), 48.0 / 36.0 * 1500, 1e-9);
+  EXPECT_NEAR(*focalLengthPixels(exif, 6000), 30.0 * 6000 / 22.5, 1e-9);  // agrees within 10 %
+}
+
+TEST(FocalLengthPixels, NothingToGoOnIsEmpty) {
+  EXPECT_FALSE(focalLengthPixels(ExifData{}, 1600).has_value());
+  ExifData exif;
+  exif.focalLengthMm = 50.0;  // without a focal-plane resolution or 35 mm equivalent
+  EXPECT_FALSE(focalLengthPixels(exif, 1600).has_value());
+  exif.focalLength35mm = 50.0;
+  EXPECT_FALSE(focalLengthPixels(exif, 0).has_value());
+}
+
+}  // namespace
+}  // namespace recto::capture

@@ -121,6 +121,36 @@ TEST_F(ColmapDatabase, FocalLengthsFromExifAreTold) {
   EXPECT_FALSE(*guessed);
 }
 
+TEST_F(ColmapDatabase, FocalPriorsReplaceColmapsOwnGuess) {
+  // The first camera parameter of each named image's camera becomes the given focal length
+  // (pixels) and a prior; the other parameters and the images not named stay as they were.
+  auto ids = readColmapImageIds(database);
+  ASSERT_TRUE(ids.isOk()) << ids.error().message;
+  const auto params = [&](const std::string& name) {
+    db::Database d(database, false);
+    auto select = d.prepare("SELECT cameras.params, cameras.prior_focal_length FROM images JOIN cameras ON "
+                            "images.camera_id = cameras.camera_id WHERE images.name = ?1");
+    select.bind(1, name);
+    EXPECT_TRUE(select.step()) << name;
+    const auto bytes = select.blob(0);
+    std::vector<double> values(bytes.size() / sizeof(double));
+    std::memcpy(values.data(), bytes.data(), values.size() * sizeof(double));
+    return std::pair{values, select.int32(1)};
+  };
+  const auto before0 = params("kermit000.jpg"), before2 = params("kermit002.jpg");
+  auto changed = setColmapFocalPriors(database, {{"kermit000.jpg", 1234.5}, {"absent.jpg", 99.0}});
+  ASSERT_TRUE(changed.isOk()) << changed.error().message;
+  EXPECT_EQ(*changed, 1);
+  const auto after0 = params("kermit000.jpg");
+  ASSERT_EQ(after0.first.size(), before0.first.size());
+  EXPECT_EQ(after0.first[0], 1234.5);
+  EXPECT_EQ(after0.second, 1);
+  for (std::size_t k = 1; k < after0.first.size(); ++k) EXPECT_EQ(after0.first[k], before0.first[k]) << k;
+  if (before2.first != before0.first) {
+    EXPECT_EQ(params("kermit002.jpg").first, before2.first);  // a camera of its own: untouched
+  }
+}
+
 TEST_F(ColmapDatabase, AMissingImageIsNotFound) {
   ColmapFeatures none;
   auto s = replaceColmapFeatures(database, 99, none);

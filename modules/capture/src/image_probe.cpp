@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cctype>
 #include <fstream>
+#include <cmath>
 #include <set>
 #include <vector>
 
@@ -90,10 +91,29 @@ ExifData readExif(const OIIO::ImageSpec& spec) {
   if (exif.timestamp.empty()) exif.timestamp = spec.get_string_attribute("DateTime");
   exif.focalPlaneXResolution = attribute<double>(spec, "Exif:FocalPlaneXResolution");
   exif.focalPlaneResolutionUnit = attribute<int>(spec, "Exif:FocalPlaneResolutionUnit");
+  exif.focalLength35mm = attribute<double>(spec, "Exif:FocalLengthIn35mmFilm");
   return exif;
 }
 
 }  // namespace
+
+std::optional<double> focalLengthPixels(const ExifData& exif, int imageWidth) {
+  if (imageWidth <= 0) return std::nullopt;
+  // The 35 mm equivalent is defined on the frame's diagonal; over its 36 mm width it is exact
+  // for a 3:2 sensor (COLMAP 3.8 divides by 35 and starts 2.9 % long).
+  std::optional<double> from35mm;
+  if (exif.focalLength35mm && *exif.focalLength35mm > 0) from35mm = *exif.focalLength35mm / 36.0 * imageWidth;
+  std::optional<double> fromPlane;
+  if (exif.focalLengthMm && *exif.focalLengthMm > 0 && exif.focalPlaneXResolution && *exif.focalPlaneXResolution > 0) {
+    const int unit = exif.focalPlaneResolutionUnit.value_or(2);
+    const double mmPerUnit = unit == 3 ? 10.0 : unit == 4 ? 1.0 : unit == 5 ? 1e-3 : 25.4;
+    const double pixelsPerMm = *exif.focalPlaneXResolution / mmPerUnit;
+    const double sensorWidthMm = imageWidth / pixelsPerMm;
+    if (sensorWidthMm > 2 && sensorWidthMm < 80) fromPlane = *exif.focalLengthMm * pixelsPerMm;
+  }
+  if (fromPlane && from35mm && std::abs(*fromPlane / *from35mm - 1) > 0.1) return from35mm;
+  return fromPlane ? fromPlane : from35mm;
+}
 
 bool looksLikeImageFile(const fs::path& path) {
   static const std::set<std::string> extensions = {

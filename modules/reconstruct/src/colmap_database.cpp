@@ -1,5 +1,7 @@
 #include "recto/reconstruct/colmap_database.h"
 
+#include <cstring>
+#include <set>
 #include <memory>
 
 #include "recto/db/sqlite.h"
@@ -43,6 +45,37 @@ Result<bool> colmapFocalLengthsFromExif(const fs::path& database) {
     auto select = (*connection)->prepare("SELECT COUNT(*), COALESCE(SUM(prior_focal_length != 0), 0) FROM cameras");
     select.step();
     return select.int64(0) > 0 && select.int64(0) == select.int64(1);
+  } catch (const db::DbError& e) {
+    return Error{ErrorCode::Corrupt, database.string() + " is not a COLMAP database: " + e.what()};
+  }
+}
+
+Result<int> setColmapFocalPriors(const fs::path& database, const std::map<std::string, double>& focalPixels) {
+  auto connection = open(database);
+  if (!connection) return connection.error();
+  db::Database& d = **connection;
+  try {
+    db::Transaction tx(d);
+    auto select = d.prepare("SELECT cameras.camera_id, cameras.params FROM images JOIN cameras ON "
+                            "images.camera_id = cameras.camera_id WHERE images.name = ?1");
+    auto update = d.prepare("UPDATE cameras SET params = ?2, prior_focal_length = 1 WHERE camera_id = ?1");
+    std::set<int> changed;
+    for (const auto& [name, focal] : focalPixels) {
+      select.reset();
+      select.bind(1, name);
+      if (!select.step()) continue;
+      const int camera = select.int32(0);
+      std::vector<std::uint8_t> params = select.blob(1);
+      if (params.size() < sizeof(double) || changed.contains(camera)) continue;
+      std::memcpy(params.data(), &focal, sizeof(double));
+      update.reset();
+      update.bind(1, camera);
+      update.bindBlob(2, params.data(), params.size());
+      update.run();
+      changed.insert(camera);
+    }
+    tx.commit();
+    return int(changed.size());
   } catch (const db::DbError& e) {
     return Error{ErrorCode::Corrupt, database.string() + " is not a COLMAP database: " + e.what()};
   }

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <functional>
+#include <map>
 #include <optional>
 #include <regex>
 #include <set>
@@ -89,6 +90,25 @@ Status keepLargestModel(const fs::path& sparse, SfmResult& result) {
   }
   if (ec) return Error{ErrorCode::Io, "cannot list " + sparse.string() + ": " + ec.message()};
   return {};
+}
+
+// COLMAP's own focal prior is the 35 mm equivalent over 35 mm, 2.9 % long for a full-frame
+// camera (measured on the synthetic sets, whose EXIF is exact); the focal plane's resolution,
+// or the 35 mm equivalent over the frame's 36 mm, gives the camera's focal length in pixels.
+Result<int> setExifFocalPriors(const fs::path& imageFolder, const fs::path& database) {
+  auto ids = readColmapImageIds(database);
+  if (!ids) return ids.error();
+  std::map<std::string, double> priors;
+  for (const auto& [name, id] : *ids) {
+    auto info = capture::probeImage(imageFolder / name);
+    if (!info) continue;  // COLMAP read it; a probe failure only costs this image its prior
+    if (auto f = capture::focalLengthPixels(info->exif, info->width)) priors[name] = *f;
+  }
+  auto changed = setColmapFocalPriors(database, priors);
+  if (!changed) return changed.error();
+  log::info("reconstruct", "focal length priors from EXIF for " + std::to_string(priors.size()) + " of " +
+                               std::to_string(ids->size()) + " photographs (" + std::to_string(*changed) + " cameras)");
+  return *changed;
 }
 
 // The photographs the mapper left out get affine-simulated features in place of COLMAP's, are
@@ -274,6 +294,10 @@ Result<SfmResult> runColmapSfm(const fs::path& imageFolder, const fs::path& runF
                                               logFile.string()};
       }
       return s.error();
+    }
+    if (step.command == "feature_extractor") {
+      auto priors = setExifFocalPriors(imageFolder, database);
+      if (!priors) return priors.error();
     }
   }
 

@@ -30,6 +30,12 @@ Result<std::map<std::string, int>> readColmapImageIds(const std::filesystem::pat
 /// (COLMAP's prior_focal_length) rather than COLMAP's guess. False for an empty database.
 Result<bool> colmapFocalLengthsFromExif(const std::filesystem::path& database);
 
+/// Sets each named image's camera focal length (the first camera parameter, pixels) to the
+/// given value and marks it a prior, in one transaction: COLMAP's own EXIF prior divides the
+/// 35 mm equivalent by 35 rather than 36 mm. Images not in the database are skipped; returns
+/// how many cameras changed.
+Result<int> setColmapFocalPriors(const std::filesystem::path& database, const std::map<std::string, double>& focalPixels);
+
 /// Replaces the keypoints and descriptors of image `imageId` and deletes its matches and
 /// verified two-view geometries, in one transaction.
 Status replaceColmapFeatures(const std::filesystem::path& database, int imageId, const ColmapFeatures& features);
