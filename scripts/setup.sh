@@ -14,9 +14,6 @@ packages=(
   libembree-dev libfreetype-dev
   libopenimageio-dev openimageio-tools
   libeigen3-dev libsuitesparse-dev
-  # OpenBLAS (threaded) for CHOLMOD's supernodal factorizations: LSCM of a 500k-triangle sheet
-  # 2.98-3.85 s with ATLAS, 2.1 s with it (bench_param, same machine).
-  libopenblas0-pthread
   libgphoto2-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   fonts-urw-base35 fonts-dejavu-core

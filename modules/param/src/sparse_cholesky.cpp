@@ -7,10 +7,9 @@
 namespace recto::param::detail {
 
 // Above this many unknowns the supernodal factorization wins: its dense BLAS blocks grow with
-// the fill. Measured here on complex sheet-mesh systems (AMD; OpenBLAS with 2 threads, which
-// scripts/setup.sh installs): at 50k unknowns simplicial takes half the time (140 against
-// 271 ms), at 100k they tie (723, 731 ms), at 250k supernodal takes half (1.6 against about
-// 3 s). With Debian's ATLAS instead the supernodal factorization at 250k took 2.6 s.
+// the fill. Measured here on sheet meshes (AMD, Debian's ATLAS): at 25k complex unknowns
+// simplicial takes half the time, at 100k they tie, at 250k supernodal takes half (LSCM of a
+// 500k-triangle sheet: 5.1 → 3.8 s).
 constexpr Eigen::Index kSupernodalAbove = 100000;
 
 // Eigen's CHOLMOD wrapper with the symbolic analysis for a given order (cholmod_analyze_p).
