@@ -4,8 +4,8 @@
 
 #include <algorithm>
 #include <cctype>
-#include <fstream>
 #include <cmath>
+#include <fstream>
 #include <set>
 #include <vector>
 

@@ -1,8 +1,8 @@
 #include "recto/reconstruct/colmap_database.h"
 
 #include <cstring>
-#include <set>
 #include <memory>
+#include <set>
 
 #include "recto/db/sqlite.h"
 
