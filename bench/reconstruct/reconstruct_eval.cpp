@@ -30,6 +30,7 @@
 #include "recto/quality/effective_dpi.h"
 #include "recto/reconstruct/camera_sampling.h"
 #include "recto/reconstruct/colmap_model.h"
+#include "recto/reconstruct/sheet_cleanup.h"
 #include "recto/reconstruct/sheet_texture.h"
 #include "recto/restore/flat_raster.h"
 #include "recto/restore/restore_metrics.h"
@@ -457,10 +458,12 @@ int main(int argc, char** argv) {
           std::nth_element(x.begin(), x.begin() + std::ptrdiff_t(x.size() / 2), x.end());
           return x[x.size() / 2];
         };
-        const auto darker = std::count_if(foundLuma.begin(), foundLuma.end(), [](double l) { return l >= 0 && l < 50; });
-        std::printf("  those dense points: median luma %.0f (%.0f %% below 50, the clean-up's table darkness); the true "
-                    "sheet there median %.2f mm above the table\n",
-                    median(foundLuma), 100.0 * double(darker) / double(foundLuma.size()), median(foundHeight));
+        const double dark = reconstruct::TablePlaneOptions{}.darkLuma;
+        const auto darker =
+            std::count_if(foundLuma.begin(), foundLuma.end(), [&](double l) { return l >= 0 && l < dark; });
+        std::printf("  those dense points: median luma %.0f (%.0f %% below %.0f, the clean-up's table darkness); the "
+                    "true sheet there median %.2f mm above the table\n",
+                    median(foundLuma), 100.0 * double(darker) / double(foundLuma.size()), dark, median(foundHeight));
       }
     }
     std::printf("true sheet area seen by >= 2 true cameras: %.1f %%, of it within 1 mm of the result: %.1f %%\n",

@@ -22,16 +22,15 @@ struct ExifData {
   std::optional<int> iso;                    ///< ISO sensitivity
   std::string timestamp;                     ///< "YYYY:MM:DD HH:MM:SS" as EXIF writes it
   std::optional<double> focalPlaneXResolution;  ///< pixels per focal-plane unit (sensor size)
-  std::optional<int> focalPlaneResolutionUnit;  ///< 2 = inch, 3 = cm, 4 = mm (EXIF)
+  std::optional<int> focalPlaneResolutionUnit;  ///< 2 = inch, 3 = cm, 4 = mm, 5 = µm (EXIF)
   std::optional<double> focalLength35mm;        ///< 35 mm-equivalent focal length, millimetres
 };
 
 /// The focal length in pixels of a photograph `imageWidth` pixels wide, from its EXIF: the
 /// focal length times the focal plane's pixels per millimetre, or, without those, the 35 mm
-/// equivalent over a 36 mm wide frame. Empty when EXIF has neither, or when the two disagree by
-/// more than 10 % (a resized image keeps the sensor's focal-plane resolution): then the 35 mm
-/// equivalent is used.
-
+/// equivalent over a 36 mm wide frame. When both are there and disagree by more than 10 % (a
+/// resized image keeps the sensor's focal-plane resolution), the 35 mm equivalent. Empty when
+/// EXIF has neither.
 std::optional<double> focalLengthPixels(const ExifData& exif, int imageWidth);
 
 /// What probeImage learned about a file.
