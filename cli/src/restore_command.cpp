@@ -23,7 +23,8 @@ void printResult(const restore::RestoreSideResult& r, const fs::path& out, bool 
     return;
   }
   std::cout << "restored with " << r.report.lines << " text lines, " << r.report.verticals << " verticals, "
-            << r.report.letterSamples + r.report.linePitchSamples + r.report.ellipseSamples << " scale samples in "
+            << r.report.letterSamples + r.report.linePitchSamples + r.report.ellipseSamples << " scale and "
+            << r.report.slantSamples << " slant samples in "
             << r.report.totalSeconds << " s: " << r.report.flipped << " flipped, min det " << r.report.minDeterminant
             << ", page " << r.pageWidthMm << " × " << r.pageHeightMm << " mm\n"
             << "  " << (out / "flattened.tif").string() << " (" << r.rasterWidth << "×" << r.rasterHeight << ")\n";

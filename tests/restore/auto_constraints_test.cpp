@@ -1,7 +1,8 @@
 // The automatic restoration constraints against the truth of synthetic folios: traced
 // baselines lie on true baselines, the semi-automatic trace follows the line it starts on,
 // letter detections give the true x-height on the page and follow the true stretch of the
-// damage, templates survive a save/load round trip; and the tracer runs on a real photo.
+// damage, the stems' lean follows the true shear, templates survive a save/load round trip; and
+// the tracer runs on a real photo.
 #include <gtest/gtest.h>
 
 #include <optional>
@@ -283,10 +284,71 @@ void checkLetters(synth::Preset preset) {
   EXPECT_GT(pearson(pitch, truePitch), 0.5);
 }
 
+// The stems' lean on the surface is the hand's own lean (measured on the undamaged page, where
+// nothing is sheared) carried through the true deformation: with D = ∂surface/∂page, d the
+// text direction and β the stretch across it, the page's up lands along β(d⊥ + s·d) and a
+// stem leaning h along hα·d more (jacobian_field.h), so lean = s + h·α/β.
+void checkSlants(synth::Preset preset) {
+  const Detected& d = detected(preset);
+  const Folio& folio = *d.folio;
+  GreyImage page;
+  page.width = folio.texture.width;
+  page.height = folio.texture.height;
+  for (std::size_t p = 0; p < std::size_t(page.width) * page.height; ++p) {
+    const std::uint8_t* c = &folio.texture.rgb[p * 3];
+    page.value.push_back(float((0.299 * c[0] + 0.587 * c[1] + 0.114 * c[2]) / 255.0));
+    page.mask.push_back(1);
+  }
+  constexpr double kPxPerMm = 10.0;  // the folio's page is made at 254 DPI
+  page = flattenBackground(page, 4.0 * kPxPerMm);
+  std::vector<TracedBaseline> lines;
+  for (const auto& b : folio.baselines) {
+    TracedBaseline line;
+    for (const auto& p : b) line.points.push_back(kPxPerMm * p);
+    lines.push_back(line);
+  }
+  const WritingScale scale{d.details.scale.linePitchPx, folio.inkXHeightMm * kPxPerMm};
+  std::vector<double> handLeans;
+  for (const SlantDetection& s : detectSlants(page, lines, scale)) handLeans.push_back(s.lean);
+  ASSERT_GE(handLeans.size(), 50u);
+  std::nth_element(handLeans.begin(), handLeans.begin() + std::ptrdiff_t(handLeans.size() / 2), handLeans.end());
+  const double hand = handLeans[handLeans.size() / 2];
+  ::testing::Test::RecordProperty("hand_lean", std::to_string(hand));
+
+  std::vector<double> shear, trueShear, error;
+  for (const ScaleSample& s : d.details.constraints.scales) {
+    if (s.kind != ScaleSample::Kind::Slant) continue;
+    const auto D = trueJacobian(folio, s.at.face);
+    const Eigen::Vector3d dir = D.col(0).normalized(), up = -D.col(1);  // page y runs down
+    const double along = up.dot(dir), beta = (up - along * dir).norm();
+    const double ratio = D.col(0).norm() / beta;
+    shear.push_back(s.lean - hand * ratio);
+    trueShear.push_back(along / beta);
+    error.push_back(shear.back() - trueShear.back());
+  }
+  ASSERT_GE(shear.size(), 100u);
+  double sq = 0, mean = 0, spread = 0;
+  for (double e : error) sq += e * e;
+  for (double t : trueShear) mean += t / double(trueShear.size());
+  for (double t : trueShear) spread += (t - mean) * (t - mean) / double(trueShear.size());
+  const double rms = std::sqrt(sq / double(error.size())), r = pearson(shear, trueShear);
+  ::testing::Test::RecordProperty("shear_rms", std::to_string(rms));
+  ::testing::Test::RecordProperty("shear_r", std::to_string(r));
+  ::testing::Test::RecordProperty("true_shear_sd", std::to_string(std::sqrt(spread)));
+  // Measured 0.019 (shrunk) and 0.029 (crumpled) against a true shear of sd 0.04-0.05; a
+  // detector that read nothing would leave about that sd.
+  EXPECT_LT(rms, 0.04) << "true shear sd " << std::sqrt(spread);
+  if (std::sqrt(spread) > 0.02) {
+    EXPECT_GT(r, 0.6);
+  }
+}
+
 TEST(AutoConstraints, ShrunkLinesLieOnTrueBaselines) { checkLines(synth::Preset::Shrunk); }
 TEST(AutoConstraints, CrumpledLinesLieOnTrueBaselines) { checkLines(synth::Preset::Crumpled); }
 TEST(AutoConstraints, ShrunkLettersGiveTrueXHeightAndStretch) { checkLetters(synth::Preset::Shrunk); }
 TEST(AutoConstraints, CrumpledLettersGiveTrueXHeightAndStretch) { checkLetters(synth::Preset::Crumpled); }
+TEST(AutoConstraints, ShrunkStemsLeanByTheTrueShear) { checkSlants(synth::Preset::Shrunk); }
+TEST(AutoConstraints, CrumpledStemsLeanByTheTrueShear) { checkSlants(synth::Preset::Crumpled); }
 
 // Every detected margin is a vertical on the true page: its points, the first or last ink of
 // their lines, share the true page x (a letter's side bearing apart), and there is at least

@@ -45,7 +45,14 @@ ConstraintSet sample() {
   ellipse.at = {32, {0.2, 0.2, 0.6}};
   ellipse.along = 1.2;
   ellipse.across = 1.0;
-  set.scales = {letter, pitch, ellipse};
+  ScaleSample slant;
+  slant.id = "s1";
+  slant.kind = ScaleSample::Kind::Slant;
+  slant.at = {33, {0.4, 0.3, 0.3}};
+  slant.lean = -0.125;
+  slant.weight = 0.5;
+  set.scales = {letter, pitch, ellipse, slant};
+  set.handLean = 0.25;
   return set;
 }
 
@@ -80,7 +87,7 @@ TEST(ConstraintIo, RoundTripThroughAFileKeepsEverything) {
   EXPECT_TRUE(back->lines[0].points[0].barycentric.isApprox(Eigen::Vector3d(0.2, 0.3, 0.5)));
   ASSERT_EQ(back->verticals.size(), 1u);
   EXPECT_EQ(back->verticals[0].id, "margin-left");
-  ASSERT_EQ(back->scales.size(), 3u);
+  ASSERT_EQ(back->scales.size(), 4u);
   EXPECT_EQ(back->scales[0].kind, ScaleSample::Kind::Letter);
   EXPECT_DOUBLE_EQ(back->scales[0].weight, 0.75);
   EXPECT_DOUBLE_EQ(back->scales[0].xHeightMm, 2.6);
@@ -88,6 +95,9 @@ TEST(ConstraintIo, RoundTripThroughAFileKeepsEverything) {
   EXPECT_TRUE(std::isnan(back->scales[1].along));  // NaN went out as null and came back
   EXPECT_EQ(back->scales[2].kind, ScaleSample::Kind::Ellipse);
   EXPECT_EQ(back->scales[2].origin, Origin::User);
+  EXPECT_EQ(back->scales[3].kind, ScaleSample::Kind::Slant);
+  EXPECT_DOUBLE_EQ(back->scales[3].lean, -0.125);  // a lean may be negative
+  EXPECT_DOUBLE_EQ(back->handLean, 0.25);
   // A second write of what was read gives the same bytes.
   EXPECT_EQ(constraintsJson(*back), constraintsJson(set));
   const auto text = test::readFile(dir / "constraints.json");
@@ -178,6 +188,14 @@ TEST(ConstraintIo, ScaleValuesAreChecked) {
   expectError([](auto& j) { j["scales"][2]["along"] = nullptr; }, "an ellipse sample needs both");
   expectError([](auto& j) { j["scales"][0]["weight"] = 0.0; }, "\"weight\" must be in (0, 1]");
   expectError([](auto& j) { j["nominal_x_height_mm"] = -2; }, "nominal_x_height_mm must be a positive number");
+  expectError([](auto& j) { j["scales"][3]["lean"] = nullptr; }, "scales[3] (id s1): a slant sample needs \"lean\"");
+  expectError([](auto& j) { j["scales"][3]["kind"] = "slope"; }, "must be letter, line_pitch, ellipse or slant");
+}
+
+TEST(ConstraintIo, HandLeanMayBeAbsent) {
+  auto r = parseEdited([](auto& j) { j.erase("hand_lean"); });
+  ASSERT_TRUE(r.isOk()) << r.error().message;
+  EXPECT_TRUE(std::isnan(r->handLean));  // files written before the field read as "estimate it"
 }
 
 }  // namespace

@@ -5,8 +5,13 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
+#include <cmath>
 #include <iostream>
+#include <limits>
+#include <string>
 
 #include "recto/param/poisson.h"
 #include "restore_truth.h"
@@ -181,6 +186,80 @@ TEST(Restoration, AMarginIsStraightWhicheverWayItIsListed) {
     maps[reversed] = restored->uv;
   }
   EXPECT_LT((maps[0] - maps[1]).cwiseAbs().maxCoeff(), 1e-9);
+}
+
+// A flat sheet sheared and stretched by one known J = [α, β·s; 0, β] (text along x): lines,
+// letters, an ellipse and the stems' lean say exactly that, so the restoration inverts it
+// exactly; without the lean the shear stays in the page.
+TEST(Restoration, AUniformShearIsUndoneByTheStemsLean) {
+  constexpr int n = 30;
+  constexpr double alpha = 0.9, beta = 0.8, shear = 0.15, h0 = 3.0;
+  Eigen::MatrixX2d page((n + 1) * (n + 1), 2);
+  Eigen::MatrixX3d V((n + 1) * (n + 1), 3);
+  for (int j = 0; j <= n; ++j) {
+    for (int i = 0; i <= n; ++i) {
+      const Eigen::Vector2d p(10.0 * i, 10.0 * j);  // page mm, y up
+      page.row(j * (n + 1) + i) = p.transpose();
+      V.row(j * (n + 1) + i) << alpha * p.x() + beta * shear * p.y(), beta * p.y(), 0.0;
+    }
+  }
+  Eigen::MatrixX3i F(2 * n * n, 3);
+  for (int j = 0, f = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) {
+      const int a = j * (n + 1) + i;
+      F.row(f++) << a, a + 1, a + n + 2;
+      F.row(f++) << a, a + n + 2, a + n + 1;
+    }
+  }
+  const FlatLocator locator(page, F);
+  ConstraintSet set;
+  set.nominalXHeightMm = h0;
+  set.handLean = 0;
+  for (double y = 25; y < 300; y += 50) {
+    TextLine line;
+    line.id = "l" + std::to_string(set.lines.size());
+    for (double x = 5; x < 300; x += 20) line.points.push_back(*locator.locate({x, y}));
+    set.lines.push_back(line);
+  }
+  for (double y = 15; y < 300; y += 40) {
+    for (double x = 15; x < 300; x += 40) {
+      ScaleSample letter;
+      letter.id = "a" + std::to_string(set.scales.size());
+      letter.at = *locator.locate({x, y});
+      letter.xHeightMm = beta * h0;
+      set.scales.push_back(letter);
+      ScaleSample ellipse = letter;
+      ellipse.id = "e" + std::to_string(set.scales.size());
+      ellipse.kind = ScaleSample::Kind::Ellipse;
+      ellipse.xHeightMm = std::nan("");
+      ellipse.along = alpha;
+      ellipse.across = beta;
+      set.scales.push_back(ellipse);
+      ScaleSample slant = letter;
+      slant.id = "s" + std::to_string(set.scales.size());
+      slant.kind = ScaleSample::Kind::Slant;
+      slant.xHeightMm = std::nan("");
+      slant.lean = shear;
+      set.scales.push_back(slant);
+    }
+  }
+  // The best similarity from the restored map (v up) onto the page: RMS of what is left, mm.
+  const auto residual = [&](const ConstraintSet& constraints) {
+    auto restorer = Restorer::create(V, F);
+    EXPECT_TRUE(restorer.isOk());
+    EXPECT_TRUE(restorer->setConstraints(constraints).isOk());
+    auto restored = restorer->solve();
+    EXPECT_TRUE(restored.isOk()) << restored.error().message;
+    if (!restored) return std::numeric_limits<double>::infinity();
+    EXPECT_EQ(restored->report.flipped, 0);
+    const Eigen::Matrix3d S = Eigen::umeyama(restored->uv.transpose(), page.transpose(), true);
+    const Eigen::MatrixXd moved = (S.topLeftCorner<2, 2>() * restored->uv.transpose()).colwise() + S.topRightCorner<2, 1>();
+    return std::sqrt((moved - page.transpose()).colwise().squaredNorm().mean());
+  };
+  EXPECT_LT(residual(set), 1e-6);
+  ConstraintSet unslanted = set;
+  std::erase_if(unslanted.scales, [](const ScaleSample& s) { return s.kind == ScaleSample::Kind::Slant; });
+  EXPECT_GT(residual(unslanted), 3.0);  // a 0.15 shear over 300 mm moves points by many mm
 }
 
 TEST(Restoration, WithoutLinesOrVerticalsTheTextDirectionIsUndefined) {

@@ -4,7 +4,10 @@
 #include <cmath>
 #include <string>
 
+#include <Eigen/LU>
+
 #include "image_ops.h"
+#include "recto/param/triangle_frames.h"
 #include "recto/restore/restoration.h"
 
 namespace recto::restore {
@@ -13,23 +16,13 @@ Status AutoConstraintOptions::Check() const {
   if (auto s = textImage.Check(); !s) return s;
   if (auto s = tracer.Check(); !s) return s;
   if (auto s = letters.Check(); !s) return s;
+  if (auto s = slant.Check(); !s) return s;
   if (auto s = margins.Check(); !s) return s;
   if (!(pointSpacingMm > 0) || !(pitchSpacingMm > 0)) return Error{ErrorCode::BadInput, "sample spacings must be positive"};
   return {};
 }
 
 namespace {
-
-// Row of a traced line at column x (linear between its points), or NaN outside it.
-double rowAt(const TracedBaseline& line, double x) {
-  const auto& p = line.points;
-  if (p.empty() || x < p.front().x() || x > p.back().x()) return std::nan("");
-  const auto it = std::lower_bound(p.begin(), p.end(), x, [](const Eigen::Vector2d& a, double v) { return a.x() < v; });
-  if (it == p.begin()) return it->y();
-  const auto a = *(it - 1), b = *it;
-  const double t = b.x() > a.x() ? (x - a.x()) / (b.x() - a.x()) : 0.0;
-  return a.y() + t * (b.y() - a.y());
-}
 
 // Finds the lines' ink ends, restores once with what `out` holds so far and adds the ends that
 // line up there as verticals. A first restoration that fails adds none (the caller's solve
@@ -90,7 +83,7 @@ Result<AutoConstraintDetails> detectConstraintsDetailed(const mesh::TriangleMesh
     const int n = std::max(1, int(std::ceil((x1 - x0) / (options.pointSpacingMm * ppm))));
     for (int i = 0; i <= n; ++i) {
       const double x = x0 + (x1 - x0) * i / n;
-      if (auto p = out.image.surfacePoint(mesh.F, Eigen::Vector2d(x, rowAt(line, x)))) text.points.push_back(*p);
+      if (auto p = out.image.surfacePoint(mesh.F, Eigen::Vector2d(x, baselineRowAt(line, x)))) text.points.push_back(*p);
     }
     if (text.points.size() < 2) continue;
     set.lines.push_back(std::move(text));
@@ -137,11 +130,11 @@ Result<AutoConstraintDetails> detectConstraintsDetailed(const mesh::TriangleMesh
     const auto& line = out.baselines[a];
     const double x0 = line.points.front().x(), x1 = line.points.back().x();
     for (double x = x0 + 0.5 * options.pitchSpacingMm * ppm; x < x1; x += options.pitchSpacingMm * ppm) {
-      const double y = rowAt(line, x);
+      const double y = baselineRowAt(line, x);
       double below = std::nan("");
       for (std::size_t b = 0; b < out.baselines.size(); ++b) {
         if (b == a) continue;
-        const double yb = rowAt(out.baselines[b], x);
+        const double yb = baselineRowAt(out.baselines[b], x);
         if (std::isfinite(yb) && yb > y && (!std::isfinite(below) || yb < below)) below = yb;
       }
       if (!std::isfinite(below) || below - y < 0.5 * pitchPx || below - y > 1.6 * pitchPx) continue;
@@ -179,6 +172,25 @@ Result<AutoConstraintDetails> detectConstraintsDetailed(const mesh::TriangleMesh
       s.across = p.surfaceMm / unit;
       s.weight = 1.0;
       set.scales.push_back(s);
+    }
+  }
+  if (options.findSlant) {
+    context.progress(0.92, "slant");
+    // Image vectors onto the surface: the inverse of the text image's map in each face's frame.
+    const auto jacobians = param::mapJacobians(param::triangleFrames(mesh.V, mesh.F), mesh.F, out.image.uv);
+    for (const SlantDetection& d : detectSlants(out.image.grey, out.baselines, out.scale, options.slant)) {
+      auto at = out.image.surfacePoint(mesh.F, d.centrePx);
+      if (!at) continue;
+      const Eigen::Matrix2d& J = jacobians[std::size_t(at->face)];
+      if (!(std::abs(J.determinant()) > 0)) continue;
+      ScaleSample s;
+      s.id = "auto-slant-" + std::to_string(out.slants.size() + 1);
+      s.kind = ScaleSample::Kind::Slant;
+      s.at = *at;
+      s.lean = surfaceLean(d, J.inverse());
+      s.weight = std::clamp(d.sharpness, 1e-3, 1.0);
+      set.scales.push_back(s);
+      out.slants.push_back(d);
     }
   }
   if (options.findMargins) {

@@ -10,6 +10,16 @@
 
 namespace recto::restore {
 
+double baselineRowAt(const TracedBaseline& line, double x) {
+  const auto& p = line.points;
+  if (p.empty() || x < p.front().x() || x > p.back().x()) return std::numeric_limits<double>::quiet_NaN();
+  const auto it = std::lower_bound(p.begin(), p.end(), x, [](const Eigen::Vector2d& a, double v) { return a.x() < v; });
+  if (it == p.begin()) return it->y();
+  const auto a = *(it - 1), b = *it;
+  const double t = b.x() > a.x() ? (x - a.x()) / (b.x() - a.x()) : 0.0;
+  return a.y() + t * (b.y() - a.y());
+}
+
 Status BaselineTracerOptions::Check() const {
   if (!(sigmaAcross > 0) || !(sigmaAlong > 0) || !(columnStep > 0)) {
     return Error{ErrorCode::BadInput, "tracer filter sizes and column step must be positive"};

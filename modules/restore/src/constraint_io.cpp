@@ -145,6 +145,7 @@ const char* scaleKindName(ScaleSample::Kind kind) {
     case ScaleSample::Kind::Letter: return "letter";
     case ScaleSample::Kind::LinePitch: return "line_pitch";
     case ScaleSample::Kind::Ellipse: return "ellipse";
+    case ScaleSample::Kind::Slant: return "slant";
   }
   return "letter";
 }
@@ -154,6 +155,7 @@ Status validateConstraints(const ConstraintSet& set, int faceCount) {
   if (!positiveOrUnset(set.nominalXHeightMm)) {
     return Error{ErrorCode::BadInput, "nominal_x_height_mm must be a positive number or null"};
   }
+  if (std::isinf(set.handLean)) return Error{ErrorCode::BadInput, "hand_lean must be a finite number or null"};
   if (auto s = checkPolylines(set.lines, "lines", faceCount); !s) return s;
   if (auto s = checkPolylines(set.verticals, "verticals", faceCount); !s) return s;
   std::set<std::string> ids;
@@ -166,6 +168,7 @@ Status validateConstraints(const ConstraintSet& set, int faceCount) {
     if (!positiveOrUnset(s.along)) return entryError(where, "\"along\" must be a positive number or null");
     if (!positiveOrUnset(s.across)) return entryError(where, "\"across\" must be a positive number or null");
     if (!positiveOrUnset(s.xHeightMm)) return entryError(where, "\"x_height_mm\" must be a positive number or null");
+    if (std::isinf(s.lean)) return entryError(where, "\"lean\" must be a finite number or null");
     if (!(std::isfinite(s.weight) && s.weight > 0 && s.weight <= 1)) {
       return entryError(where, "\"weight\" must be in (0, 1]");
     }
@@ -182,6 +185,9 @@ Status validateConstraints(const ConstraintSet& set, int faceCount) {
         if (std::isnan(s.along) || std::isnan(s.across)) {
           return entryError(where, "an ellipse sample needs both \"along\" and \"across\"");
         }
+        break;
+      case ScaleSample::Kind::Slant:
+        if (std::isnan(s.lean)) return entryError(where, "a slant sample needs \"lean\"");
         break;
     }
   }
@@ -209,6 +215,9 @@ Result<ConstraintSet> parseConstraints(std::string_view text, int faceCount) {
     auto nominal = optionalNumber(root, "nominal_x_height_mm", "nominal_x_height_mm");
     if (!nominal) return nominal.error();
     set.nominalXHeightMm = *nominal;
+    auto handLean = optionalNumber(root, "hand_lean", "hand_lean");
+    if (!handLean) return handLean.error();
+    set.handLean = *handLean;
     if (root.contains("use_border")) {
       if (!root.at("use_border").is_boolean()) return Error{ErrorCode::BadInput, "\"use_border\" must be true or false"};
       set.useBorder = root.at("use_border").get<bool>();
@@ -235,8 +244,10 @@ Result<ConstraintSet> parseConstraints(std::string_view text, int faceCount) {
           s.kind = ScaleSample::Kind::LinePitch;
         } else if (*kind == "ellipse") {
           s.kind = ScaleSample::Kind::Ellipse;
+        } else if (*kind == "slant") {
+          s.kind = ScaleSample::Kind::Slant;
         } else {
-          return entryError(where, "\"kind\" must be letter, line_pitch or ellipse, not \"" + *kind + "\"");
+          return entryError(where, "\"kind\" must be letter, line_pitch, ellipse or slant, not \"" + *kind + "\"");
         }
         auto origin = parseOrigin(e, Origin::Automatic, where);
         if (!origin) return origin.error();
@@ -248,12 +259,14 @@ Result<ConstraintSet> parseConstraints(std::string_view text, int faceCount) {
         auto along = optionalNumber(e, "along", where);
         auto across = optionalNumber(e, "across", where);
         auto xh = optionalNumber(e, "x_height_mm", where);
-        for (const auto* r : {&along, &across, &xh}) {
+        auto lean = optionalNumber(e, "lean", where);
+        for (const auto* r : {&along, &across, &xh, &lean}) {
           if (!*r) return r->error();
         }
         s.along = *along;
         s.across = *across;
         s.xHeightMm = *xh;
+        s.lean = *lean;
         if (e.contains("weight")) {
           if (!e.at("weight").is_number()) return entryError(where, "\"weight\" must be a number");
           s.weight = e.at("weight").get<double>();
@@ -287,6 +300,7 @@ std::string constraintsJson(const ConstraintSet& set) {
   root["format"] = kConstraintsFormat;
   root["revision"] = set.revision;
   root["nominal_x_height_mm"] = numberOrNull(set.nominalXHeightMm);
+  root["hand_lean"] = numberOrNull(set.handLean);
   root["use_border"] = set.useBorder;
   const auto polylines = [](const auto& list) {
     json out = json::array();
@@ -308,6 +322,7 @@ std::string constraintsJson(const ConstraintSet& set) {
                       {"along", numberOrNull(s.along)},
                       {"across", numberOrNull(s.across)},
                       {"x_height_mm", numberOrNull(s.xHeightMm)},
+                      {"lean", numberOrNull(s.lean)},
                       {"weight", s.weight}});
   }
   root["scales"] = scales;

@@ -42,7 +42,10 @@ std::vector<Eigen::Matrix2d> JacobianField::targets() const {
     const double c = direction(t, 0), s = direction(t, 1);
     Eigen::Matrix2d rt;  // R(γ)ᵀ: rows d and d⊥
     rt << c, s, -s, c;
-    out[std::size_t(t)] = Eigen::Vector2d(1.0 / alpha(t), 1.0 / beta(t)).asDiagonal() * rt;
+    const double sh = shear.size() == direction.rows() ? shear(t) : 0.0;
+    Eigen::Matrix2d inverse;  // [α, β·s; 0, β]⁻¹
+    inverse << 1.0 / alpha(t), -sh / alpha(t), 0.0, 1.0 / beta(t);
+    out[std::size_t(t)] = inverse * rt;
   }
   return out;
 }
@@ -72,7 +75,7 @@ struct JacobianFieldSolver::Impl {
     std::vector<int> vertices;
     bool ready = false;
   };
-  Harmonic betaField, ratioField;
+  Harmonic betaField, ratioField, leanField;
 
   Status checkPoints(const ConstraintSet& set) const {
     for (const auto& l : set.lines) {
@@ -167,7 +170,7 @@ Status JacobianFieldSolver::analyze(const Eigen::MatrixX3d& V, const Eigen::Matr
   impl_->weights = param::restorationEdgeWeights(V, F, impl_->edges, impl_->options.lambda);
   impl_->directionsReady = false;
   if (auto s = impl_->directions.setMesh(V, F); !s) return s;
-  impl_->betaField.ready = impl_->ratioField.ready = false;
+  impl_->betaField.ready = impl_->ratioField.ready = impl_->leanField.ready = false;
   return {};
 }
 
@@ -270,6 +273,8 @@ Status JacobianFieldSolver::scales(const ConstraintSet& set, JacobianField& fiel
       case ScaleSample::Kind::Ellipse:
         x.logRatio = std::log(s.along / s.across);
         break;
+      case ScaleSample::Kind::Slant:
+        break;
     }
     samples.push_back(x);
   }
@@ -288,8 +293,16 @@ Status JacobianFieldSolver::scales(const ConstraintSet& set, JacobianField& fiel
       if (set.scales[i].kind == ScaleSample::Kind::Letter) samples[i].logRatio += shift;
     }
   }
-  // Weighted means of log values per vertex.
-  std::map<int, std::pair<double, double>> betaAcc, ratioAcc;  // vertex → (Σ w·log, Σ w)
+  // Weighted means of log values (and of leans) per vertex.
+  std::map<int, std::pair<double, double>> betaAcc, ratioAcc, leanAcc;  // vertex → (Σ w·value, Σ w)
+  std::vector<double> leans;
+  for (const auto& s : set.scales) {
+    if (s.kind != ScaleSample::Kind::Slant || !std::isfinite(s.lean)) continue;
+    auto& [sum, w] = leanAcc[nearestVertex(s.at)];
+    sum += s.weight * s.lean;
+    w += s.weight;
+    leans.push_back(s.lean);
+  }
   for (const Sample& x : samples) {
     if (std::isfinite(x.logBeta)) {
       auto& [sum, w] = betaAcc[x.vertex];
@@ -331,18 +344,27 @@ Status JacobianFieldSolver::scales(const ConstraintSet& set, JacobianField& fiel
   if (auto s = interpolate(m.betaField, betaAcc, logBeta); !s) return s;
   if (context.stopRequested()) return Error{ErrorCode::Cancelled, "stopped"};
   if (auto s = interpolate(m.ratioField, ratioAcc, logRatio); !s) return s;
+  Eigen::VectorXd lean;
+  if (context.stopRequested()) return Error{ErrorCode::Cancelled, "stopped"};
+  if (auto s = interpolate(m.leanField, leanAcc, lean); !s) return s;
+  const double hand = leans.empty() ? 0.0 : std::isfinite(set.handLean) ? set.handLean : median(leans);
   const Eigen::Index nf = m.F.rows();
   field.alpha.resize(nf);
   field.beta.resize(nf);
+  field.shear = Eigen::VectorXd::Zero(nf);
   for (Eigen::Index t = 0; t < nf; ++t) {
-    double lb = 0, lr = 0;
+    double lb = 0, lr = 0, l = 0;
     for (int c = 0; c < 3; ++c) {
       lb += logBeta(m.F(t, c)) / 3.0;
       lr += logRatio(m.F(t, c)) / 3.0;
+      l += lean(m.F(t, c)) / 3.0;
     }
     field.beta(t) = std::exp(lb);
     field.alpha(t) = std::exp(lb + lr);
+    if (!leans.empty()) field.shear(t) = l - hand * std::exp(lr);
   }
+  field.handLean = hand;
+  field.leanVertices = int(leanAcc.size());
   field.referenceXHeightMm = h0;
   field.betaVertices = int(betaAcc.size());
   field.ratioVertices = int(ratioAcc.size());

@@ -185,9 +185,12 @@ Result<Restoration> Restorer::solve(const JobContext& context) {
   report.lines = int(m.set.lines.size());
   report.verticals = int(m.set.verticals.size());
   for (const auto& s : m.set.scales) {
-    (s.kind == ScaleSample::Kind::Letter ? report.letterSamples
-     : s.kind == ScaleSample::Kind::LinePitch ? report.linePitchSamples
-                                              : report.ellipseSamples)++;
+    switch (s.kind) {
+      case ScaleSample::Kind::Letter: ++report.letterSamples; break;
+      case ScaleSample::Kind::LinePitch: ++report.linePitchSamples; break;
+      case ScaleSample::Kind::Ellipse: ++report.ellipseSamples; break;
+      case ScaleSample::Kind::Slant: ++report.slantSamples; break;
+    }
   }
   report.filledHoles = m.holes;
   report.fillFaces = int(m.Ffill.rows() - m.F.rows());

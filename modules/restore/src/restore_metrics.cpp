@@ -195,7 +195,19 @@ Result<ConstraintSet> constraintsFromTruth(const Eigen::MatrixX3d& V, const Eige
     s.along = D.col(0).norm();
     s.xHeightMm = std::numeric_limits<double>::quiet_NaN();
     set.scales.push_back(s);
+    // The page's up (−y) on the surface against the text direction: the shear, as the lean
+    // of an upright hand's stems.
+    const Eigen::Vector3d d = D.col(0).normalized(), up = -D.col(1);
+    const double along = up.dot(d), across = (up - along * d).norm();
+    if (across > 0) {
+      s.id = "truth-slant-" + std::to_string(letters[i]);
+      s.kind = ScaleSample::Kind::Slant;
+      s.along = s.across = std::numeric_limits<double>::quiet_NaN();
+      s.lean = along / across;
+      set.scales.push_back(s);
+    }
   }
+  set.handLean = 0;  // the truth's shear is the whole lean
   return set;
 }
 

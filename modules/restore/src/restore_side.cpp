@@ -23,7 +23,8 @@ double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(
 nlohmann::json reportJson(const RestoreReport& r) {
   const auto finite = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); };
   return {{"constraints", {{"lines", r.lines}, {"verticals", r.verticals}, {"letter_samples", r.letterSamples},
-                           {"line_pitch_samples", r.linePitchSamples}, {"ellipse_samples", r.ellipseSamples}}},
+                           {"line_pitch_samples", r.linePitchSamples}, {"ellipse_samples", r.ellipseSamples},
+                           {"slant_samples", r.slantSamples}}},
           {"energy", r.energy},
           {"linear_energy", r.linearEnergy},
           {"linear_flipped", r.linearFlipped},

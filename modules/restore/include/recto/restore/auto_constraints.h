@@ -10,6 +10,7 @@
 ///  - LinePitch: across = surface distance between neighbouring baselines divided by the
 ///    sheet's median pitch-to-x-height ratio times the template x-height, so it is in the
 ///    same unit as the Letter across (pitch/x-height is a constant of the book's ruling).
+///  - Slant: the stems' lean on the surface, window by window along each line (slant.h).
 ///  - Vertical: the margins (margins.h), from where the lines' ink begins and ends, chained in
 ///    a first restoration with the lines and scales above; the constraints are then those of
 ///    the second.
@@ -26,6 +27,7 @@
 #include "recto/restore/letter_size.h"
 #include "recto/restore/margins.h"
 #include "recto/restore/restoration.h"
+#include "recto/restore/slant.h"
 #include "recto/restore/text_image.h"
 
 namespace recto::restore {
@@ -37,6 +39,8 @@ struct AutoConstraintOptions {
   LetterSizeOptions letters;         ///< template building and NCC detection
   double pointSpacingMm = 10.0;      ///< spacing of a TextLine's points (text-image mm ≈ surface mm); denser lines over-constrain the inversion
   double pitchSpacingMm = 8.0;       ///< spacing of LinePitch samples along each line
+  bool findSlant = true;             ///< measure the stems' lean (the shear of the parchment)
+  SlantOptions slant;                ///< its windows and search
   bool findMargins = true;           ///< detect the text block's margins as verticals
   MarginOptions margins;             ///< ink ends and their chaining
   std::vector<LetterTemplate> templates;  ///< reuse these (the first is used); empty: cut one from the folio
@@ -52,6 +56,7 @@ struct AutoConstraintDetails {
   std::vector<TracedBaseline> baselines;  ///< in text-image pixels, as constraints.lines
   LetterTemplate letter;                  ///< the template used
   std::vector<LetterDetection> letters;   ///< as the Letter samples, in order
+  std::vector<SlantDetection> slants;     ///< as the Slant samples, in order
   std::vector<LineInkEnds> lineEnds;      ///< per baseline, in text-image pixels (with findMargins)
   /// The Restorer of the margins' first restoration (default RestoreOptions; holes closed, field
   /// analysed, its solution kept), so the caller's solve with all the constraints starts warm

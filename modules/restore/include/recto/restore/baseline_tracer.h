@@ -41,6 +41,9 @@ struct TracedBaseline {
   double meanResponse = 0;  ///< mean evidence along the line (robust units; higher is surer)
 };
 
+/// The row of a traced line at column x (linear between its points), NaN outside it.
+double baselineRowAt(const TracedBaseline& line, double x);
+
 /// The tracer over one image: the response is computed once and reused for every trace.
 class BaselineTracer {
  public:

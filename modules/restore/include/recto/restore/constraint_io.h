@@ -36,7 +36,7 @@ std::string constraintsJson(const ConstraintSet& set);
 /// Writes constraintsJson(set) through a temporary file, fsync and rename.
 Status writeConstraints(const std::filesystem::path& path, const ConstraintSet& set);
 
-/// "letter", "line_pitch", "ellipse".
+/// "letter", "line_pitch", "ellipse", "slant".
 const char* scaleKindName(ScaleSample::Kind kind);
 
 }  // namespace recto::restore

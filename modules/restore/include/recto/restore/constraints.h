@@ -42,14 +42,18 @@ struct Vertical {
 ///    only `across` is set.
 ///  - Ellipse: a user ellipse whose axes lie along and across the text; only the ratio
 ///    along/across is used (its isotropic part comes from the other samples).
+///  - Slant: the lean of the stems on the surface (slant.h): they run along d⊥ + lean · d,
+///    d the text direction and d⊥ the page's up there. Only `lean` is set; what of it is
+///    shear is decided against ConstraintSet::handLean.
 struct ScaleSample {
-  enum class Kind { Letter, LinePitch, Ellipse };
+  enum class Kind { Letter, LinePitch, Ellipse, Slant };
   std::string id;
   Kind kind = Kind::Letter;
   SurfacePoint at;
   double along = std::numeric_limits<double>::quiet_NaN();   ///< α (relative), NaN if not measured
   double across = std::numeric_limits<double>::quiet_NaN();  ///< β (relative), NaN if not measured
   double xHeightMm = std::numeric_limits<double>::quiet_NaN();  ///< Letter: x-height on the surface, mm
+  double lean = std::numeric_limits<double>::quiet_NaN();       ///< Slant: tan of the stems' lean on the surface
   double weight = 1.0;  ///< confidence in (0, 1], e.g. the detection's NCC
   Origin origin = Origin::Automatic;
 };
@@ -63,6 +67,10 @@ struct ConstraintSet {
   /// The book's nominal x-height in mm, to which the restored page is scaled; NaN = the
   /// median of the Letter samples' xHeightMm.
   double nominalXHeightMm = std::numeric_limits<double>::quiet_NaN();
+  /// The lean of the book's hand on the undamaged page (tan of the stems' angle from the
+  /// baseline's normal, forward positive); a Slant sample's lean beyond it is shear. NaN = the
+  /// median of the Slant samples' leans (the sheet as a whole not sheared).
+  double handLean = std::numeric_limits<double>::quiet_NaN();
   /// Whether the sheet outline is used as a weak constraint (keeps the border's shape).
   bool useBorder = false;
 };

@@ -1,10 +1,11 @@
 #pragma once
 /// The restoration's per-face Jacobian field J_f (page → surface, in each face's frame of
-/// triangle_frames.h): J_f = R(γ) diag(α, β), R(γ) = [d d⊥] with d = (cos γ, sin γ) the
-/// text direction and d⊥ its 90° counter-clockwise rotation (the page's "up"). DESIGN.md
-/// writes the same matrix by rows (its transpose convention). The Poisson / injective
-/// inversion gets T_t = J_f⁻¹ = diag(1/α, 1/β) R(γ)ᵀ, so the flat map has text along +u and
-/// lines stacked along +v (v up, faces counter-clockwise in (u, v)).
+/// triangle_frames.h): J_f = R(γ) [α, β·s; 0, β], R(γ) = [d d⊥] with d = (cos γ, sin γ) the
+/// text direction and d⊥ its 90° counter-clockwise rotation (the page's "up"), and s the
+/// shear: the page's vertical lands on the surface along d⊥ + s·d. DESIGN.md writes the
+/// matrix by rows (its transpose convention). The Poisson / injective inversion gets
+/// T_t = J_f⁻¹ = [1/α, −s/α; 0, 1/β] R(γ)ᵀ, so the flat map has text along +u and lines
+/// stacked along +v (v up, faces counter-clockwise in (u, v)).
 ///
 /// γ: the smoothest direction field (direction_field.h, symmetry 1) through the tangents of
 /// the text lines at their points, and of the verticals rotated by −90° (a vertical runs
@@ -24,6 +25,11 @@
 ///    ratios (relative to the template's unknown aspect) shifted in log so their median is
 ///    the ellipses' median, or 1 without ellipses;
 ///  - no β samples: β = 1; no ratio samples: α = β.
+///
+/// s: the Slant samples' leans L, interpolated the same way (one more harmonic field), less
+/// what the hand's own lean h (ConstraintSet::handLean, or the samples' median) becomes on
+/// the surface: a stem page-vertical + h·page-along lands along β(d⊥ + s·d) + hα·d, so
+/// s = L − h·α/β. No Slant samples: s = 0.
 #include <memory>
 #include <vector>
 
@@ -46,9 +52,12 @@ struct JacobianField {
   Eigen::MatrixX2d direction;  ///< #F×2 unit text direction (cos γ, sin γ) in each face's frame
   Eigen::VectorXd alpha;       ///< #F surface length / page length along the text
   Eigen::VectorXd beta;        ///< #F surface length / page length across the text
+  Eigen::VectorXd shear;       ///< #F shear s (zero, or empty, without Slant samples)
+  double handLean = 0;         ///< h, the hand's lean the shear is measured against
   double referenceXHeightMm = 0;  ///< h0 (NaN when no Letter sample and no nominal value)
   int betaVertices = 0;        ///< vertices the β field is fixed at
   int ratioVertices = 0;       ///< vertices the α/β field is fixed at
+  int leanVertices = 0;        ///< vertices the lean field is fixed at
   /// T_t = J_f⁻¹(t) for poisson.h / injective.h (#F 2×2, flat mm per surface mm).
   [[nodiscard]] std::vector<Eigen::Matrix2d> targets() const;
 };

@@ -44,7 +44,7 @@ struct RestoreOptions {
 /// What one solve did.
 struct RestoreReport {
   int lines = 0, verticals = 0;
-  int letterSamples = 0, linePitchSamples = 0, ellipseSamples = 0;
+  int letterSamples = 0, linePitchSamples = 0, ellipseSamples = 0, slantSamples = 0;
   int filledHoles = 0;              ///< holes closed for the solve
   int fillFaces = 0;                ///< faces added to close them
   double energy = 0;                ///< Σ_t A_t ‖J_t − T_t‖²_F of the solution before scaling (mm²)

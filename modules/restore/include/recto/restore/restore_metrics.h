@@ -76,7 +76,8 @@ struct TruthConstraintOptions {
 /// letter a Letter sample at its box centre with across = |D e_y| of the true deformation
 /// D = ∂world/∂page and xHeightMm = x-height · across, and beside it an Ellipse sample with
 /// along / across = |D e_x| / |D e_y| (the absolute anisotropy, which template-relative
-/// letters lack); nominalXHeightMm = the page's x-height. For tests and benchmarks.
+/// letters lack), and a Slant sample with the true shear as its lean (handLean = 0);
+/// nominalXHeightMm = the page's x-height. For tests and benchmarks.
 Result<ConstraintSet> constraintsFromTruth(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F,
                                            const SyntheticTruth& truth, const TruthConstraintOptions& options = {});
 
