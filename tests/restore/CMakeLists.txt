@@ -1,5 +1,6 @@
 recto_add_test(restore_constraint_io_test SOURCES constraint_io_test.cpp DEPS recto::restore LABELS restore)
 recto_add_test(restore_margins_test SOURCES margins_test.cpp DEPS recto::restore LABELS restore)
+recto_add_test(restore_baseline_tracer_test SOURCES baseline_tracer_test.cpp DEPS recto::restore LABELS restore)
 recto_add_test(restore_flat_raster_test SOURCES flat_raster_test.cpp DEPS recto::restore LABELS restore)
 recto_add_test(restore_colour_normalise_test SOURCES colour_normalise_test.cpp DEPS recto::restore LABELS restore)
 if(TARGET recto_synth)

@@ -370,6 +370,7 @@ Result<std::vector<TracedBaseline>> BaselineTracer::traceAll(const JobContext& c
       lines.push_back(std::move(piece));
     }
   }
+  lines = joinPiecesOfOneLine(std::move(lines), 12.0 * xh, options_.maxKink * xh, 6.0 * xh);
   std::sort(lines.begin(), lines.end(), [](const TracedBaseline& a, const TracedBaseline& b) {
     return a.points[a.points.size() / 2].y() < b.points[b.points.size() / 2].y();
   });
@@ -377,4 +378,46 @@ Result<std::vector<TracedBaseline>> BaselineTracer::traceAll(const JobContext& c
   return lines;
 }
 
+std::vector<TracedBaseline> joinPiecesOfOneLine(std::vector<TracedBaseline> lines, double maxGapPx, double tolerancePx,
+                                                double fitPx) {
+  // Straight fit of a line's points within fitPx of one of its ends, evaluated at x.
+  const auto endCourse = [&](const TracedBaseline& l, bool atEnd, double x) {
+    detail::LineFit fit;
+    const double from = atEnd ? l.points.back().x() : l.points.front().x();
+    for (const auto& p : l.points) {
+      if (std::abs(p.x() - from) <= fitPx) fit.add(p.x(), p.y());
+    }
+    return fit.count() >= 2 ? fit.at(x) : (atEnd ? l.points.back().y() : l.points.front().y());
+  };
+  for (bool joined = true; joined;) {
+    joined = false;
+    std::size_t bestA = 0, bestB = 0;
+    double bestGap = maxGapPx;
+    for (std::size_t a = 0; a < lines.size(); ++a) {
+      for (std::size_t b = 0; b < lines.size(); ++b) {
+        if (a == b) continue;
+        const Eigen::Vector2d end = lines[a].points.back(), start = lines[b].points.front();
+        const double gap = start.x() - end.x();
+        if (!(gap > 0 && gap <= bestGap)) continue;
+        // Each piece's course carried over the gap must meet the other piece.
+        if (std::abs(endCourse(lines[a], true, start.x()) - start.y()) > tolerancePx ||
+            std::abs(endCourse(lines[b], false, end.x()) - end.y()) > tolerancePx) {
+          continue;
+        }
+        bestGap = gap, bestA = a, bestB = b, joined = true;
+      }
+    }
+    if (joined) {
+      TracedBaseline& a = lines[bestA];
+      const TracedBaseline& b = lines[bestB];
+      const double n = double(a.points.size() + b.points.size());
+      a.meanResponse = (a.meanResponse * double(a.points.size()) + b.meanResponse * double(b.points.size())) / n;
+      a.points.insert(a.points.end(), b.points.begin(), b.points.end());
+      lines.erase(lines.begin() + std::ptrdiff_t(bestB));
+    }
+  }
+  return lines;
+}
+
 }  // namespace recto::restore
+

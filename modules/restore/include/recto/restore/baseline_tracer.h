@@ -59,7 +59,8 @@ class BaselineTracer {
                                          bool toEnd = false) const;
 
   /// Automatic: seeds and traces every line of the image; lines that jump rows are cut at
-  /// the jump, lines shorter than options.minLength dropped. Top to bottom.
+  /// the jump, lines shorter than options.minLength dropped, pieces of one line across a gap
+  /// of up to 12 x-heights joined (joinPiecesOfOneLine). Top to bottom.
   [[nodiscard]] Result<std::vector<TracedBaseline>> traceAll(const JobContext& context = JobContext::none()) const;
 
   /// Response (robust units; negative at a baseline) at a pixel.
@@ -91,5 +92,12 @@ class BaselineTracer {
 /// Splits `line` where it bends by more than maxKinkPx measured over ±windowPx (a jump
 /// between rows), keeping the pieces of at least minLengthPx.
 std::vector<TracedBaseline> splitAtKinks(const TracedBaseline& line, double windowPx, double maxKinkPx, double minLengthPx);
+
+/// Joins the pieces of one line that a hole, a stain or a gap in the writing cut: a piece that
+/// starts at most maxGapPx right of another's end, where each one's straight course over its
+/// last (first) fitPx, carried over the gap, meets the other within tolerancePx. The joined
+/// line has no points in the gap (baselineRowAt interpolates across it).
+std::vector<TracedBaseline> joinPiecesOfOneLine(std::vector<TracedBaseline> lines, double maxGapPx, double tolerancePx,
+                                                double fitPx);
 
 }  // namespace recto::restore
