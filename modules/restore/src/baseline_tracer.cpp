@@ -74,7 +74,7 @@ bool BaselineTracer::evidenceAt(double x, double y) const {
 }
 
 std::vector<double> BaselineTracer::solve(double x0, double y0, int dir, int columns, std::optional<double> targetRow,
-                                          const std::vector<std::vector<int>>* occupied) const {
+                                          const std::vector<std::vector<int>>* occupied, double slope) const {
   const int m = options_.maxRowStep;
   const int reach = std::max(2, std::min(columns * m, int(scale_.linePitchPx)));
   const int centre = int(std::floor(y0));
@@ -83,6 +83,8 @@ std::vector<double> BaselineTracer::solve(double x0, double y0, int dir, int col
   const double forbidRadius = 0.5 * scale_.linePitchPx;
   std::vector<double> prev(static_cast<std::size_t>(n), inf), cur(static_cast<std::size_t>(n));
   std::vector<std::int8_t> back(std::size_t(n) * (columns + 1), 0);
+  // State i at column c is row lo + i + shift(c): offsets from the course of `slope`.
+  const auto shift = [&](int c) { return int(std::lround(slope * dir * c * step_)); };
   prev[std::size_t(reach)] = 0.0;
   for (int c = 1; c <= columns; ++c) {
     const int x = int(std::floor(x0 + dir * c * step_));
@@ -101,7 +103,7 @@ std::vector<double> BaselineTracer::solve(double x0, double y0, int dir, int col
         cur[std::size_t(i)] = inf;
         continue;
       }
-      const int y = lo + i;
+      const int y = lo + i + shift(c);
       double unary = response(x, y);
       if (occ) {
         for (int yo : *occ) {
@@ -115,7 +117,7 @@ std::vector<double> BaselineTracer::solve(double x0, double y0, int dir, int col
   }
   int end = 0;
   if (targetRow) {
-    end = std::clamp(int(std::floor(*targetRow)) - lo, 0, n - 1);
+    end = std::clamp(int(std::floor(*targetRow)) - lo - shift(columns), 0, n - 1);
     // The target may lie beyond the reachable fan when it is far off; take the nearest reachable.
     if (prev[std::size_t(end)] == inf) {
       int bestI = -1;
@@ -132,7 +134,7 @@ std::vector<double> BaselineTracer::solve(double x0, double y0, int dir, int col
   std::vector<double> rows(std::size_t(columns) + 1);
   int i = end;
   for (int c = columns; c >= 0; --c) {
-    rows[std::size_t(c)] = lo + i;
+    rows[std::size_t(c)] = lo + i + shift(c);
     if (c > 0) i -= back[std::size_t(c) * n + i];
   }
   // Sub-pixel: the parabola through the response at the chosen row and its neighbours.
@@ -195,6 +197,67 @@ std::vector<Eigen::Vector2d> BaselineTracer::traceDirection(const Eigen::Vector2
   points.resize(std::max(committed, lastEvidence));
   trimEndHook(points, committed);
   return points;
+}
+
+void BaselineTracer::extendAlongCourse(TracedBaseline& line, int dir, std::vector<std::vector<int>>& occupied) const {
+  // Where the sheet shrank unevenly a line curves in the text image, more steeply than the
+  // tracer's row steps follow: go on from the end along the course of its last x-heights, a
+  // short stretch at a time, while there is baseline evidence and the course bends gently.
+  const double xh = scale_.xHeightPx;
+  const int columns = std::max(4, int(2.0 * xh / step_));
+  const int gapColumns = std::max(2, int(options_.maxGap * xh / step_));
+  std::vector<Eigen::Vector2d> added;
+  int gap = 0;
+  double lastSlope = std::nan("");
+  for (int round = 0; round < 1000; ++round) {
+    const Eigen::Vector2d end = dir > 0 ? (added.empty() ? line.points.back() : added.back())
+                                        : (added.empty() ? line.points.front() : added.back());
+    detail::LineFit course;
+    const auto addCourse = [&](const Eigen::Vector2d& p) {
+      if (std::abs(p.x() - end.x()) <= 4 * xh) course.add(p.x(), p.y());
+    };
+    for (const auto& p : line.points) addCourse(p);
+    for (const auto& p : added) addCourse(p);
+    if (course.count() < 8) break;
+    const double slope = std::clamp(course.slope(), -0.7, 0.7);
+    if (std::isfinite(lastSlope) && std::abs(slope - lastSlope) > 0.15) break;  // a bend, not a curve
+    lastSlope = slope;
+    const auto rows = solve(end.x(), end.y(), dir, columns, std::nullopt, &occupied, slope);
+    bool stopped = false;
+    for (int c = 1; c <= columns; ++c) {
+      const Eigen::Vector2d p(end.x() + dir * c * step_, rows[std::size_t(c)]);
+      if (!onSheet(p.x(), p.y()) || p.x() < 0 || p.x() >= image_.width) {
+        stopped = true;
+        break;
+      }
+      // Into another line's rows: this is where the two meet, not more of this one.
+      const auto& held = occupied[std::size_t(int(p.x()))];
+      if (std::any_of(held.begin(), held.end(), [&](int y) { return std::abs(p.y() - y) < 0.5 * scale_.linePitchPx; })) {
+        stopped = true;
+        break;
+      }
+      added.push_back(p);
+      if (evidenceAt(p.x(), p.y())) {
+        gap = 0;
+      } else if (++gap > gapColumns) {
+        stopped = true;
+        break;
+      }
+    }
+    if (stopped) break;
+  }
+  // Keep up to the last evidence.
+  while (!added.empty() && !evidenceAt(added.back().x(), added.back().y())) added.pop_back();
+  if (added.empty()) return;
+  for (const auto& p : added) {
+    const int x = std::clamp(int(p.x()), 0, image_.width - 1);
+    occupied[std::size_t(x)].push_back(int(p.y()));
+  }
+  if (dir > 0) {
+    line.points.insert(line.points.end(), added.begin(), added.end());
+  } else {
+    line.points.insert(line.points.begin(), added.rbegin(), added.rend());
+  }
 }
 
 void BaselineTracer::trimEndHook(std::vector<Eigen::Vector2d>& points, std::size_t committed) const {
@@ -371,6 +434,10 @@ Result<std::vector<TracedBaseline>> BaselineTracer::traceAll(const JobContext& c
     }
   }
   lines = joinPiecesOfOneLine(std::move(lines), 12.0 * xh, options_.maxKink * xh, 6.0 * xh);
+  for (auto& line : lines) {
+    extendAlongCourse(line, +1, occupied);
+    extendAlongCourse(line, -1, occupied);
+  }
   std::sort(lines.begin(), lines.end(), [](const TracedBaseline& a, const TracedBaseline& b) {
     return a.points[a.points.size() / 2].y() < b.points[b.points.size() / 2].y();
   });

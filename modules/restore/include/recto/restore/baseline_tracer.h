@@ -60,7 +60,8 @@ class BaselineTracer {
 
   /// Automatic: seeds and traces every line of the image; lines that jump rows are cut at
   /// the jump, lines shorter than options.minLength dropped, pieces of one line across a gap
-  /// of up to 12 x-heights joined (joinPiecesOfOneLine). Top to bottom.
+  /// of up to 12 x-heights joined (joinPiecesOfOneLine), and each line's ends carried on
+  /// along its course while it curves gently and has evidence. Top to bottom.
   [[nodiscard]] Result<std::vector<TracedBaseline>> traceAll(const JobContext& context = JobContext::none()) const;
 
   /// Response (robust units; negative at a baseline) at a pixel.
@@ -75,7 +76,10 @@ class BaselineTracer {
   // The DP over columns from (x0, y0) in direction dir for `columns` columns; if `target` is
   // set the path ends at it. Returns rows per column.
   std::vector<double> solve(double x0, double y0, int dir, int columns, std::optional<double> targetRow,
-                            const std::vector<std::vector<int>>* occupied) const;
+                            const std::vector<std::vector<int>>* occupied, double slope = 0.0) const;
+  // Carries an automatic line on from its end (dir +1 right, −1 left) along the course of its
+  // last x-heights, for lines that curve more steeply than the row steps allow.
+  void extendAlongCourse(TracedBaseline& line, int dir, std::vector<std::vector<int>>& occupied) const;
   // Drops the free end of `points` (after `committed`) while it leaves the straight course of
   // the points one to two windows before it by more than maxKink.
   void trimEndHook(std::vector<Eigen::Vector2d>& points, std::size_t committed) const;
