@@ -1,9 +1,11 @@
-// joinPiecesOfOneLine on lines whose truth is known: pieces of one sloping line across a gap
-// are joined, the next row's piece and pieces too far apart are not.
+// The tracer's line handling on lines whose truth is known: pieces of one sloping line across
+// a gap are joined, the next row's piece and pieces too far apart are not; a line that curves
+// up is followed to its end.
 #include "recto/restore/baseline_tracer.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace recto::restore {
@@ -35,6 +37,33 @@ TEST(JoinPiecesOfOneLine, AGapLongerThanTheReachOrAnotherCourseStaysApart) {
   EXPECT_EQ(joinPiecesOfOneLine({piece(0, 600, 100, 0), piece(1000, 1400, 100, 0)}, 12 * xh, 0.3 * xh, 6 * xh).size(), 2u);
   // Same gap as the joined case, but the second piece bends away by 0.5 x-height.
   EXPECT_EQ(joinPiecesOfOneLine({piece(0, 600, 100, 0), piece(850, 1400, 115, 0)}, 12 * xh, 0.3 * xh, 6 * xh).size(), 2u);
+}
+
+// A band of ink one x-height tall above a line that runs straight for 500 px and then curves
+// up, y = 150 + k (x − 600)² beyond x = 600, to 11° at x = 1100: the automatic trace follows
+// it to its end within a quarter x-height. (At 17° it still lags by 0.4 x-height.)
+TEST(BaselineTracer, ALineThatCurvesUpIsFollowedToItsEnd) {
+  constexpr double k = 0.0002, xh = 30;
+  const auto baseline = [&](double x) { return x <= 600 ? 150.0 : 150 + k * (x - 600) * (x - 600); };
+  GreyImage image;
+  image.width = 1200;
+  image.height = 360;
+  image.value.assign(std::size_t(image.width) * image.height, 1.0f);
+  image.mask.assign(image.value.size(), 1);
+  for (int x = 100; x <= 1100; ++x) {
+    if (x % 24 >= 18) continue;  // gaps between "letters"
+    for (int y = int(baseline(x) - xh); y < int(baseline(x)); ++y) image.value[std::size_t(y) * image.width + x] = 0.1f;
+  }
+  BaselineTracer tracer(image, WritingScale{90, xh});
+  auto lines = tracer.traceAll();
+  ASSERT_TRUE(lines.isOk()) << lines.error().message;
+  ASSERT_EQ(lines->size(), 1u);
+  const auto& points = lines->front().points;
+  EXPECT_LT(points.front().x(), 110);
+  EXPECT_GT(points.back().x(), 1080);
+  double worst = 0;
+  for (const auto& p : points) worst = std::max(worst, std::abs(p.y() - baseline(p.x())));
+  EXPECT_LT(worst, 0.25 * xh);
 }
 
 }  // namespace
