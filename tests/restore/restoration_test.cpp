@@ -223,24 +223,19 @@ TEST(Restoration, AUniformShearIsUndoneByTheStemsLean) {
   }
   for (double y = 15; y < 300; y += 40) {
     for (double x = 15; x < 300; x += 40) {
-      ScaleSample letter;
-      letter.id = "a" + std::to_string(set.scales.size());
-      letter.at = *locator.locate({x, y});
-      letter.xHeightMm = beta * h0;
-      set.scales.push_back(letter);
-      ScaleSample ellipse = letter;
-      ellipse.id = "e" + std::to_string(set.scales.size());
-      ellipse.kind = ScaleSample::Kind::Ellipse;
-      ellipse.xHeightMm = std::nan("");
+      // One sample of each kind at the point, each measuring only what its kind measures.
+      const auto add = [&](ScaleSample::Kind kind, const char* prefix) -> ScaleSample& {
+        ScaleSample& s = set.scales.emplace_back();
+        s.id = prefix + std::to_string(set.scales.size());
+        s.kind = kind;
+        s.at = *locator.locate({x, y});
+        return s;
+      };
+      add(ScaleSample::Kind::Letter, "a").xHeightMm = beta * h0;
+      ScaleSample& ellipse = add(ScaleSample::Kind::Ellipse, "e");
       ellipse.along = alpha;
       ellipse.across = beta;
-      set.scales.push_back(ellipse);
-      ScaleSample slant = letter;
-      slant.id = "s" + std::to_string(set.scales.size());
-      slant.kind = ScaleSample::Kind::Slant;
-      slant.xHeightMm = std::nan("");
-      slant.lean = shear;
-      set.scales.push_back(slant);
+      add(ScaleSample::Kind::Slant, "s").lean = shear;
     }
   }
   // The best similarity from the restored map (v up) onto the page: RMS of what is left, mm.
