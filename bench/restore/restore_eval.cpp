@@ -101,14 +101,10 @@ int main(int argc, char** argv) {
   Eigen::MatrixX2d up = truth->flat;  // v up, as the solvers map
   up.col(1) = -up.col(1);
   const auto exact = param::mapJacobians(frames, *filled, up);
-  // The true shear s and α/β of face t (jacobian_field.h: the page's vertical lands along
-  // β(d⊥ + s·d), d the text direction).
-  const auto trueShear = [&](std::size_t t, double* ratio) {
-    const Eigen::Matrix2d D = exact[t].inverse();  // surface per page
-    const Eigen::Vector2d d = D.col(0).normalized(), dPerp(-d.y(), d.x());
-    const double beta = D.col(1).dot(dPerp);
-    *ratio = D.col(0).norm() / beta;
-    return D.col(1).dot(d) / beta;
+  // The true shear and α/β of face t.
+  const auto trueShearAt = [&](std::size_t t) {
+    const Eigen::Matrix2d D = exact[t].inverse();  // surface per page, v up
+    return restore::trueShear({D(0, 0), D(1, 0), 0.0}, {D(0, 1), D(1, 1), 0.0});
   };
 
   struct Source {
@@ -145,17 +141,14 @@ int main(int argc, char** argv) {
     std::vector<std::array<double, 3>> slants;  // lean, true s, α/β
     for (const auto& sample : set->scales) {
       if (sample.kind != restore::ScaleSample::Kind::Slant) continue;
-      double ratio = 1;
-      const double s = trueShear(std::size_t(sample.at.face), &ratio);
-      slants.push_back({sample.lean, s, ratio});
+      const auto shear = trueShearAt(std::size_t(sample.at.face));
+      slants.push_back({sample.lean, shear.shear, shear.ratio});
     }
     {
       std::vector<double> ratios;
       for (const auto& sample : set->scales) {
         if (sample.kind != restore::ScaleSample::Kind::Letter) continue;
-        double ratio = 1;
-        trueShear(std::size_t(sample.at.face), &ratio);
-        ratios.push_back(ratio);
+        ratios.push_back(trueShearAt(std::size_t(sample.at.face)).ratio);
       }
       // What the letters cannot give: they measure α/β relative to a template cut from this
       // sheet, taken as isotropic on the median (jacobian_field.h).

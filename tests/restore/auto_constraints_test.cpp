@@ -319,11 +319,9 @@ void checkSlants(synth::Preset preset) {
   for (const ScaleSample& s : d.details.constraints.scales) {
     if (s.kind != ScaleSample::Kind::Slant) continue;
     const auto D = trueJacobian(folio, s.at.face);
-    const Eigen::Vector3d dir = D.col(0).normalized(), up = -D.col(1);  // page y runs down
-    const double along = up.dot(dir), beta = (up - along * dir).norm();
-    const double ratio = D.col(0).norm() / beta;
-    shear.push_back(s.lean - hand * ratio);
-    trueShear.push_back(along / beta);
+    const auto truth = restore::trueShear(D.col(0), -D.col(1));  // page y runs down
+    shear.push_back(s.lean - hand * truth.ratio);
+    trueShear.push_back(truth.shear);
     error.push_back(shear.back() - trueShear.back());
   }
   ASSERT_GE(shear.size(), 100u);

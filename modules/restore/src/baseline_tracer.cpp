@@ -209,9 +209,9 @@ void BaselineTracer::extendAlongCourse(TracedBaseline& line, int dir, std::vecto
   std::vector<Eigen::Vector2d> added;
   int gap = 0;
   double lastSlope = std::nan("");
+  const Eigen::Vector2d start = dir > 0 ? line.points.back() : line.points.front();
   for (int round = 0; round < 1000; ++round) {
-    const Eigen::Vector2d end = dir > 0 ? (added.empty() ? line.points.back() : added.back())
-                                        : (added.empty() ? line.points.front() : added.back());
+    const Eigen::Vector2d end = added.empty() ? start : added.back();
     detail::LineFit course;
     const auto addCourse = [&](const Eigen::Vector2d& p) {
       if (std::abs(p.x() - end.x()) <= 4 * xh) course.add(p.x(), p.y());
@@ -226,13 +226,8 @@ void BaselineTracer::extendAlongCourse(TracedBaseline& line, int dir, std::vecto
     bool stopped = false;
     for (int c = 1; c <= columns; ++c) {
       const Eigen::Vector2d p(end.x() + dir * c * step_, rows[std::size_t(c)]);
-      if (!onSheet(p.x(), p.y()) || p.x() < 0 || p.x() >= image_.width) {
-        stopped = true;
-        break;
-      }
-      // Into another line's rows: this is where the two meet, not more of this one.
-      const auto& held = occupied[std::size_t(int(p.x()))];
-      if (std::any_of(held.begin(), held.end(), [&](int y) { return std::abs(p.y() - y) < 0.5 * scale_.linePitchPx; })) {
+      // Off the sheet, or into another line's rows (where the two meet, not more of this one).
+      if (!onSheet(p.x(), p.y()) || rowHeld(occupied, p.x(), p.y())) {
         stopped = true;
         break;
       }
@@ -249,14 +244,30 @@ void BaselineTracer::extendAlongCourse(TracedBaseline& line, int dir, std::vecto
   // Keep up to the last evidence.
   while (!added.empty() && !evidenceAt(added.back().x(), added.back().y())) added.pop_back();
   if (added.empty()) return;
-  for (const auto& p : added) {
-    const int x = std::clamp(int(p.x()), 0, image_.width - 1);
-    occupied[std::size_t(x)].push_back(int(p.y()));
-  }
+  added.insert(added.begin(), start);
+  holdRows(occupied, added);
+  added.erase(added.begin());
   if (dir > 0) {
     line.points.insert(line.points.end(), added.begin(), added.end());
   } else {
     line.points.insert(line.points.begin(), added.rbegin(), added.rend());
+  }
+}
+
+bool BaselineTracer::rowHeld(const std::vector<std::vector<int>>& occupied, double x, double y) const {
+  const int ix = std::clamp(int(x), 0, image_.width - 1);
+  const auto& held = occupied[std::size_t(ix)];
+  return std::any_of(held.begin(), held.end(), [&](int yo) { return std::abs(y - yo) < 0.5 * scale_.linePitchPx; });
+}
+
+void BaselineTracer::holdRows(std::vector<std::vector<int>>& occupied, const std::vector<Eigen::Vector2d>& points) const {
+  for (std::size_t i = 0; i + 1 < points.size(); ++i) {
+    const Eigen::Vector2d a = points[i], b = points[i + 1];
+    const int xa = int(std::floor(std::min(a.x(), b.x()))), xb = int(std::ceil(std::max(a.x(), b.x())));
+    for (int x = std::max(0, xa); x <= std::min(image_.width - 1, xb); ++x) {
+      const double t = std::abs(b.x() - a.x()) > 1e-9 ? std::clamp((x - a.x()) / (b.x() - a.x()), 0.0, 1.0) : 0.0;
+      occupied[std::size_t(x)].push_back(int(a.y() + t * (b.y() - a.y())));
+    }
   }
 }
 
@@ -382,13 +393,6 @@ Result<std::vector<TracedBaseline>> BaselineTracer::traceAll(const JobContext& c
 
   std::vector<std::vector<int>> occupied(std::size_t(image_.width));
   std::vector<TracedBaseline> lines;
-  const auto isOccupied = [&](double x, double y) {
-    const int ix = std::clamp(int(x), 0, image_.width - 1);
-    for (int yo : occupied[std::size_t(ix)]) {
-      if (std::abs(y - yo) < 0.5 * pitch) return true;
-    }
-    return false;
-  };
   for (std::size_t k = 0; k < seeds.size(); ++k) {
     if (k % 16 == 0) {
       if (context.stopRequested()) return Error{ErrorCode::Cancelled, "tracing baselines was stopped"};
@@ -404,7 +408,7 @@ Result<std::vector<TracedBaseline>> BaselineTracer::traceAll(const JobContext& c
         if (response(int(s.x()), y) < best) best = response(int(s.x()), y), s.y() = y + 0.5;
       }
     }
-    if (isOccupied(s.x(), s.y()) || !onSheet(s.x(), s.y()) || !evidenceAt(s.x(), s.y())) continue;
+    if (rowHeld(occupied, s.x(), s.y()) || !onSheet(s.x(), s.y()) || !evidenceAt(s.x(), s.y())) continue;
     const auto r = traceDirection(s, {}, +1, true, &occupied);
     const auto l = traceDirection(s, {}, -1, true, &occupied);
     TracedBaseline line;
@@ -419,17 +423,9 @@ Result<std::vector<TracedBaseline>> BaselineTracer::traceAll(const JobContext& c
       // A trace that doubled back along a line already held (its own, or one found before) is
       // a copy of it, not another line.
       const auto held = std::count_if(piece.points.begin(), piece.points.end(),
-                                      [&](const Eigen::Vector2d& p) { return isOccupied(p.x(), p.y()); });
+                                      [&](const Eigen::Vector2d& p) { return rowHeld(occupied, p.x(), p.y()); });
       if (2 * held > std::ptrdiff_t(piece.points.size())) continue;
-      // Mark the rows this line holds, per pixel column.
-      for (std::size_t i = 0; i + 1 < piece.points.size(); ++i) {
-        const Eigen::Vector2d a = piece.points[i], b = piece.points[i + 1];
-        const int xa = int(std::floor(std::min(a.x(), b.x()))), xb = int(std::ceil(std::max(a.x(), b.x())));
-        for (int x = std::max(0, xa); x <= std::min(image_.width - 1, xb); ++x) {
-          const double t = std::abs(b.x() - a.x()) > 1e-9 ? std::clamp((x - a.x()) / (b.x() - a.x()), 0.0, 1.0) : 0.0;
-          occupied[std::size_t(x)].push_back(int(a.y() + t * (b.y() - a.y())));
-        }
-      }
+      holdRows(occupied, piece.points);
       lines.push_back(std::move(piece));
     }
   }

@@ -143,6 +143,15 @@ Status TruthConstraintOptions::Check() const {
   return {};
 }
 
+TrueShear trueShear(const Eigen::Vector3d& along, const Eigen::Vector3d& up) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  if (!(along.norm() > 0)) return {nan, nan};
+  const Eigen::Vector3d d = along.normalized();
+  const double a = up.dot(d), beta = (up - a * d).norm();
+  if (!(beta > 0)) return {nan, nan};
+  return {a / beta, along.norm() / beta};
+}
+
 Result<ConstraintSet> constraintsFromTruth(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F,
                                            const SyntheticTruth& truth, const TruthConstraintOptions& options) {
   if (auto s = options.Check(); !s) return s.error();
@@ -195,15 +204,12 @@ Result<ConstraintSet> constraintsFromTruth(const Eigen::MatrixX3d& V, const Eige
     s.along = D.col(0).norm();
     s.xHeightMm = std::numeric_limits<double>::quiet_NaN();
     set.scales.push_back(s);
-    // The page's up (−y) on the surface against the text direction: the shear, as the lean
-    // of an upright hand's stems.
-    const Eigen::Vector3d d = D.col(0).normalized(), up = -D.col(1);
-    const double along = up.dot(d), across = (up - along * d).norm();
-    if (across > 0) {
+    // The shear, as the lean of an upright hand's stems.
+    if (const double shear = trueShear(D.col(0), -D.col(1)).shear; std::isfinite(shear)) {
       s.id = "truth-slant-" + std::to_string(letters[i]);
       s.kind = ScaleSample::Kind::Slant;
       s.along = s.across = std::numeric_limits<double>::quiet_NaN();
-      s.lean = along / across;
+      s.lean = shear;
       set.scales.push_back(s);
     }
   }

@@ -76,14 +76,13 @@ SlantDetection measure(const SlantWindow& window, const SlantOptions& options) {
   const double median = detail::median(coarse);
   if (!(median > 0)) return out;
   const double centre = -options.maxLean + double(k) * kCoarse;
-  double bestLean = centre, bestEnergy = -1, before = 0, after = 0;
+  double bestLean = centre, bestEnergy = -1;
   for (double lean = centre - kCoarse; lean <= centre + kCoarse + 1e-9; lean += kFine) {
     const double e = window.energy(lean);
     if (e > bestEnergy) bestEnergy = e, bestLean = lean;
   }
   // Parabola through the best fine step and its neighbours.
-  before = window.energy(bestLean - kFine);
-  after = window.energy(bestLean + kFine);
+  const double before = window.energy(bestLean - kFine), after = window.energy(bestLean + kFine);
   const double curvature = before - 2 * bestEnergy + after;
   if (curvature < 0) bestLean += 0.5 * kFine * (before - after) / curvature;
   out.lean = bestLean;

@@ -80,6 +80,10 @@ class BaselineTracer {
   // Carries an automatic line on from its end (dir +1 right, −1 left) along the course of its
   // last x-heights, for lines that curve more steeply than the row steps allow.
   void extendAlongCourse(TracedBaseline& line, int dir, std::vector<std::vector<int>>& occupied) const;
+  // Whether (x, y) lies within half a line pitch of a row a traced line holds (traceAll).
+  [[nodiscard]] bool rowHeld(const std::vector<std::vector<int>>& occupied, double x, double y) const;
+  // Marks the rows a polyline holds, per pixel column between its points.
+  void holdRows(std::vector<std::vector<int>>& occupied, const std::vector<Eigen::Vector2d>& points) const;
   // Drops the free end of `points` (after `committed`) while it leaves the straight course of
   // the points one to two windows before it by more than maxKink.
   void trimEndHook(std::vector<Eigen::Vector2d>& points, std::size_t committed) const;

@@ -64,6 +64,16 @@ class FlatLocator {
   std::vector<std::vector<int>> bins_;
 };
 
+/// A true deformation at one face in jacobian_field.h's terms: `along` and `up` are the
+/// surface images of the page's unit vectors along the text and up the page (D e_x, −D e_y of
+/// D = ∂world/∂page with page y down). The page's up lands along β(d⊥ + shear·d), d the unit
+/// text direction, and ratio = α/β. NaN for a degenerate face.
+struct TrueShear {
+  double shear = 0;
+  double ratio = 1;
+};
+TrueShear trueShear(const Eigen::Vector3d& along, const Eigen::Vector3d& up);
+
 /// Options of constraintsFromTruth.
 struct TruthConstraintOptions {
   double lineStepMm = 10.0;  ///< spacing of the points taken along each true baseline (denser sets fold the linear solution)
