@@ -20,3 +20,4 @@ if(TARGET recto_synth)
   set_tests_properties(restore_auto_constraints_accuracy_slow PROPERTIES TIMEOUT 1800 LABELS "restore;slow"
     ENVIRONMENT "RECTO_SHARED_DATA=${RECTO_SHARED_DATA_DIR}")
 endif()
+recto_add_test(restore_page_edges_test SOURCES page_edges_test.cpp DEPS recto::restore LABELS restore)

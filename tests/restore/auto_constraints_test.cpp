@@ -88,6 +88,9 @@ std::unique_ptr<Folio> makeFolio(synth::Preset preset, std::uint64_t seed) {
 
 Eigen::Vector2d truePage(const Folio& folio, const SurfacePoint& p) { return flatPosition(p, folio.sheet.F, folio.flat); }
 
+// The automatic mode's page edges (page_edges.h) among its lines and verticals.
+bool isEdge(const std::string& id) { return id.rfind("auto-edge-", 0) == 0; }
+
 // y of a true baseline at x (NaN outside it); within `reach` mm past its ends, the y of the
 // nearer end (the row goes on: a traced line may run past the last letter, or under a drop cap).
 double baselineY(const std::vector<Eigen::Vector2d>& line, double x, double reach = 0) {
@@ -183,6 +186,7 @@ void checkLines(synth::Preset preset) {
   // A point past a line's end is still on its row (a drop cap is about 3 x-heights wide).
   const double reach = 3.5 * xh;
   for (const TextLine& line : lines) {
+    if (isEdge(line.id)) continue;  // checked by checkEdges
     std::map<int, int> votes;
     std::vector<std::pair<int, double>> near;
     for (const auto& p : line.points) {
@@ -358,6 +362,7 @@ void checkMargins(synth::Preset preset) {
   ASSERT_GE(verticals.size(), 1u);
   std::size_t longest = 0;
   for (const Vertical& v : verticals) {
+    if (isEdge(v.id)) continue;  // checked by checkEdges
     double lo = 1e9, hi = -1e9;
     for (const auto& p : v.points) {
       const double x = truePage(folio, p).x();
@@ -373,6 +378,43 @@ void checkMargins(synth::Preset preset) {
 
 TEST(AutoConstraints, ShrunkMarginsAreTrueVerticals) { checkMargins(synth::Preset::Shrunk); }
 TEST(AutoConstraints, CrumpledMarginsAreTrueVerticals) { checkMargins(synth::Preset::Crumpled); }
+
+// Every detected page edge lies on a side of the true page that the fire left intact: a
+// vertical on x = 0 or the page width, a horizontal on y = 0 or the page height, each point
+// within a millimetre (a corner's vertex may sit on the burnt side's first millimetre). The
+// synthetic damage burns two or three sides, so at least one side is intact and found over
+// half its length.
+void checkEdges(synth::Preset preset) {
+  const Detected& d = detected(preset);
+  const Folio& folio = *d.folio;
+  const auto check = [&](const std::string& id, const std::vector<SurfacePoint>& points, bool vertical) {
+    const double far = vertical ? folio.pageWidthMm : folio.pageHeightMm;
+    double lo = 1e9, hi = -1e9, side = 0;
+    for (const auto& p : points) {
+      const Eigen::Vector2d q = truePage(folio, p);
+      const double across = vertical ? q.x() : q.y();
+      side = std::max(side, std::min(across, far - across));
+      const double along = vertical ? q.y() : q.x();
+      lo = std::min(lo, along);
+      hi = std::max(hi, along);
+    }
+    EXPECT_LT(side, 1.0) << id << ": a point lies " << side << " mm inside the true page's side";
+    return hi - lo;
+  };
+  double longest = 0;
+  const auto& edges = d.details.edges;
+  for (const TextLine& l : edges.horizontals) longest = std::max(longest, check(l.id, l.points, false) / folio.pageWidthMm);
+  for (const Vertical& v : edges.verticals) longest = std::max(longest, check(v.id, v.points, true) / folio.pageHeightMm);
+  EXPECT_GE(longest, 0.5) << "no intact page edge found over half its side";
+  // They are in the constraint set.
+  std::size_t inSet = 0;
+  for (const TextLine& l : d.details.constraints.lines) inSet += isEdge(l.id);
+  for (const Vertical& v : d.details.constraints.verticals) inSet += isEdge(v.id);
+  EXPECT_EQ(inSet, edges.horizontals.size() + edges.verticals.size());
+}
+
+TEST(AutoConstraints, ShrunkEdgesAreIntactSidesOfThePage) { checkEdges(synth::Preset::Shrunk); }
+TEST(AutoConstraints, CrumpledEdgesAreIntactSidesOfThePage) { checkEdges(synth::Preset::Crumpled); }
 
 TEST(AutoConstraints, SemiAutomaticTraceFollowsItsLine) {
   const Detected& d = detected(synth::Preset::Crumpled);

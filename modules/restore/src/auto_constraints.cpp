@@ -18,6 +18,7 @@ Status AutoConstraintOptions::Check() const {
   if (auto s = letters.Check(); !s) return s;
   if (auto s = slant.Check(); !s) return s;
   if (auto s = margins.Check(); !s) return s;
+  if (auto s = edges.Check(); !s) return s;
   if (!(pointSpacingMm > 0) || !(pitchSpacingMm > 0)) return Error{ErrorCode::BadInput, "sample spacings must be positive"};
   return {};
 }
@@ -25,10 +26,12 @@ Status AutoConstraintOptions::Check() const {
 namespace {
 
 // Finds the lines' ink ends, restores once with what `out` holds so far and adds the ends that
-// line up there as verticals. A first restoration that fails adds none (the caller's solve
-// reports why); only a stop is an error.
-Status addMargins(const mesh::TriangleMesh& mesh, const MarginOptions& options, AutoConstraintDetails& out,
-                  const JobContext& context) {
+// line up there as verticals, and (with findEdges) the straight runs of the outline there. A
+// first restoration that fails adds none (the caller's solve reports why); only a stop is an
+// error.
+Status addMarginsAndEdges(const mesh::TriangleMesh& mesh, const AutoConstraintOptions& autoOptions,
+                          AutoConstraintDetails& out, const JobContext& context) {
+  const MarginOptions& options = autoOptions.margins;
   LineEndPoints starts, ends;
   for (const TracedBaseline& line : out.baselines) {
     const LineInkEnds e = lineInkEnds(out.image.grey, line, out.scale, options);
@@ -49,6 +52,13 @@ Status addMargins(const mesh::TriangleMesh& mesh, const MarginOptions& options, 
     auto margins = chainAlignedEnds(*side, mesh.F, first->uv, xh, name, options);
     if (!margins) return margins.error();
     for (auto& v : *margins) out.constraints.verticals.push_back(std::move(v));
+  }
+  if (autoOptions.findEdges) {
+    auto edges = findIntactEdges(mesh.F, first->uv, "auto-edge", autoOptions.edges);
+    if (!edges) return edges.error();
+    out.edges = std::move(*edges);
+    for (const auto& line : out.edges.horizontals) out.constraints.lines.push_back(line);
+    for (const auto& v : out.edges.verticals) out.constraints.verticals.push_back(v);
   }
   return {};
 }
@@ -195,7 +205,7 @@ Result<AutoConstraintDetails> detectConstraintsDetailed(const mesh::TriangleMesh
   }
   if (options.findMargins) {
     context.progress(0.95, "margins");
-    if (auto s = addMargins(mesh, options.margins, out, context); !s) return s.error();
+    if (auto s = addMarginsAndEdges(mesh, options, out, context); !s) return s.error();
   }
   context.progress(1.0, "constraints");
   return out;

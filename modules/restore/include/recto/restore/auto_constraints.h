@@ -14,6 +14,8 @@
 ///  - Vertical: the margins (margins.h), from where the lines' ink begins and ends, chained in
 ///    a first restoration with the lines and scales above; the constraints are then those of
 ///    the second.
+///  - TextLine and Vertical along the intact page edges (page_edges.h): the straight runs of
+///    the outline in the same first restoration.
 #include <memory>
 #include <string>
 #include <vector>
@@ -26,6 +28,7 @@
 #include "recto/restore/flat_raster.h"
 #include "recto/restore/letter_size.h"
 #include "recto/restore/margins.h"
+#include "recto/restore/page_edges.h"
 #include "recto/restore/restoration.h"
 #include "recto/restore/slant.h"
 #include "recto/restore/text_image.h"
@@ -43,6 +46,8 @@ struct AutoConstraintOptions {
   SlantOptions slant;                ///< its windows and search
   bool findMargins = true;           ///< detect the text block's margins as verticals
   MarginOptions margins;             ///< ink ends and their chaining
+  bool findEdges = true;             ///< constrain the intact (straight) page edges (needs findMargins' first restoration)
+  PageEdgeOptions edges;             ///< their straightness test
   std::vector<LetterTemplate> templates;  ///< reuse these (the first is used); empty: cut one from the folio
   std::string source;                ///< recorded in a template cut from this folio
   [[nodiscard]] Status Check() const;
@@ -53,11 +58,12 @@ struct AutoConstraintDetails {
   ConstraintSet constraints;
   TextImage image;
   WritingScale scale;                     ///< in text-image pixels
-  std::vector<TracedBaseline> baselines;  ///< in text-image pixels, as constraints.lines
+  std::vector<TracedBaseline> baselines;  ///< in text-image pixels, as the first constraints.lines (the edges follow)
   LetterTemplate letter;                  ///< the template used
   std::vector<LetterDetection> letters;   ///< as the Letter samples, in order
   std::vector<SlantDetection> slants;     ///< as the Slant samples, in order
   std::vector<LineInkEnds> lineEnds;      ///< per baseline, in text-image pixels (with findMargins)
+  PageEdges edges;                        ///< the intact page edges, as added to constraints (with findEdges)
   /// The Restorer of the margins' first restoration (default RestoreOptions; holes closed, field
   /// analysed, its solution kept), so the caller's solve with all the constraints starts warm
   /// instead of building another; null when no first restoration ran.
