@@ -60,7 +60,10 @@ TEST(BaselineTracer, ALineThatCurvesUpIsFollowedToItsEnd) {
   ASSERT_EQ(lines->size(), 1u);
   const auto& points = lines->front().points;
   EXPECT_LT(points.front().x(), 110);
-  EXPECT_GT(points.back().x(), 1080);
+  // To the last letter's ink (column 1097): the dynamic programme alone, whose one-row steps
+  // climb at most 7.6° here, stops 0.3 x-height short of it (at 1087.5), where the end is
+  // carried on along the line's course.
+  EXPECT_GT(points.back().x(), 1097 - 0.1 * xh);
   double worst = 0;
   for (const auto& p : points) worst = std::max(worst, std::abs(p.y() - baseline(p.x())));
   EXPECT_LT(worst, 0.25 * xh);
