@@ -23,9 +23,9 @@ struct TexturedFolio {
   fs::path obj, constraints;
 };
 
-std::unique_ptr<TexturedFolio> makeTexturedFolio() {
+std::unique_ptr<TexturedFolio> makeTexturedFolio(int triangles = 6000, double dpi = 50) {
   auto t = std::make_unique<TexturedFolio>();
-  t->folio = test::makeTruthFolio(synth::Preset::Shrunk, 6, 6000, 50);
+  t->folio = test::makeTruthFolio(synth::Preset::Shrunk, 6, triangles, dpi);
   mesh::TriangleMesh m;
   m.V = t->folio.sheet.V;
   m.F = t->folio.sheet.F;
@@ -105,6 +105,37 @@ TEST(RestoreCli, WritesTheFlatMeshRastersConstraintsAndReport) {
   ASSERT_GT(red, 50);
   EXPECT_LT((sx / red - minX) / (maxX - minX), 0.4);
   EXPECT_LT((sy / red - minY) / (maxY - minY), 0.4);
+}
+
+// A user's constraints and the automatic ones together: the detected ones keep the names the
+// detectors gave them (auto-line-N, auto-margin-…, auto-edge-…), and one that a user's
+// constraint already holds is numbered apart, so every id stays unique.
+TEST(RestoreCli, AutomaticConstraintsJoinTheUsersUnderTheirOwnNames) {
+  const auto t = makeTexturedFolio(12000, 254);  // 10 px/mm: what the detectors read
+  auto given = readConstraints(t->constraints, -1);
+  ASSERT_TRUE(given.isOk());
+  ConstraintSet user;
+  user.lines.push_back(given->lines.front());
+  user.lines.back().id = "auto-line-1";
+  user.lines.back().origin = Origin::User;
+  const fs::path file = t->dir / "user.json";
+  ASSERT_TRUE(writeConstraints(file, user).isOk());
+  const fs::path out = t->dir / "restored-auto";
+  const auto r = test::runProcess(test::rectoCli(), {"restore", "--mesh", t->obj.string(), "--constraints", file.string(),
+                                                     "--auto", "--out", out.string(), "--dpi", "50"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  auto used = readConstraints(out / "constraints.json", int(t->folio.sheet.F.rows()));
+  ASSERT_TRUE(used.isOk()) << used.error().message;
+  ASSERT_GT(used->lines.size(), 10u);
+  EXPECT_EQ(used->lines.front().id, "auto-line-1");
+  EXPECT_EQ(used->lines.front().origin, Origin::User);
+  bool renumbered = false;
+  for (std::size_t i = 1; i < used->lines.size(); ++i) {
+    EXPECT_EQ(used->lines[i].origin, Origin::Automatic);
+    EXPECT_EQ(used->lines[i].id.rfind("auto-auto-", 0), std::string::npos) << used->lines[i].id;
+    renumbered |= used->lines[i].id == "auto-line-1-2";
+  }
+  EXPECT_TRUE(renumbered) << "the detected auto-line-1 was not numbered apart";
 }
 
 TEST(RestoreCli, BadInputsExitWithStatusTwo) {

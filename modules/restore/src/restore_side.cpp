@@ -6,6 +6,8 @@
 
 #include <chrono>
 #include <cmath>
+#include <set>
+#include <string>
 
 #include "recto/core/durable_file.h"
 #include "recto/mesh/mesh_io.h"
@@ -50,18 +52,33 @@ struct StagingFolder {
   }
 };
 
-// User constraints first; automatic ones join them (ids prefixed so they never clash).
+// An id not yet in `taken` (and now in it): `id` itself, or with -2, -3, … appended.
+std::string freeId(std::set<std::string>& taken, const std::string& id) {
+  std::string out = id;
+  for (int k = 2; taken.count(out) > 0; ++k) out = id + "-" + std::to_string(k);
+  taken.insert(out);
+  return out;
+}
+
+// User constraints first; automatic ones join them. Their ids already name them (auto-…); one
+// that a given constraint of the same list holds too is numbered apart, so none clash.
 void merge(ConstraintSet& into, const ConstraintSet& detected) {
+  const auto ids = [](const auto& list) {
+    std::set<std::string> taken;
+    for (const auto& item : list) taken.insert(item.id);
+    return taken;
+  };
+  std::set<std::string> lines = ids(into.lines), verticals = ids(into.verticals), scales = ids(into.scales);
   for (TextLine line : detected.lines) {
-    line.id = "auto-" + line.id;
+    line.id = freeId(lines, line.id);
     into.lines.push_back(std::move(line));
   }
   for (Vertical v : detected.verticals) {
-    v.id = "auto-" + v.id;
+    v.id = freeId(verticals, v.id);
     into.verticals.push_back(std::move(v));
   }
   for (ScaleSample s : detected.scales) {
-    s.id = "auto-" + s.id;
+    s.id = freeId(scales, s.id);
     into.scales.push_back(std::move(s));
   }
   if (!std::isfinite(into.nominalXHeightMm)) into.nominalXHeightMm = detected.nominalXHeightMm;
