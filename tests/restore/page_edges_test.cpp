@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "../mesh/grid_mesh.h"
 #include "recto/restore/page_edges.h"
 
 namespace recto::restore {
@@ -22,27 +23,15 @@ struct Sheet {
 // out by a product of sines at the burnt edges' scales (16 and 45 mm, up to 3 mm).
 Sheet rectangle(bool ragged) {
   const int nx = int(kWidth / kStep), ny = int(kHeight / kStep);
-  Sheet s;
-  s.uv.resize((nx + 1) * (ny + 1), 2);
-  for (int j = 0; j <= ny; ++j) {
-    for (int i = 0; i <= nx; ++i) {
-      double x = i * kStep, y = j * kStep;
-      const auto burnt = [](double t) {
-        return 1.5 + 1.5 * std::sin(t / 16.0 * 2 * std::numbers::pi) * std::cos(t / 45.0 * 2 * std::numbers::pi);
-      };
-      if (ragged && i == nx) x -= burnt(y);
-      if (ragged && j == ny) y -= burnt(x);
-      s.uv.row(j * (nx + 1) + i) << x, y;
-    }
-  }
-  s.F.resize(2 * nx * ny, 3);
-  int f = 0;
-  for (int j = 0; j < ny; ++j) {
-    for (int i = 0; i < nx; ++i) {
-      const int a = j * (nx + 1) + i, b = a + 1, c = a + nx + 1, d = c + 1;
-      s.F.row(f++) << a, b, d;
-      s.F.row(f++) << a, d, c;
-    }
+  const mesh::TriangleMesh grid = mesh::test::gridMesh(nx, ny, kStep);
+  Sheet s{grid.F, grid.V.leftCols(2)};
+  const auto burnt = [](double t) {
+    return 1.5 + 1.5 * std::sin(t / 16.0 * 2 * std::numbers::pi) * std::cos(t / 45.0 * 2 * std::numbers::pi);
+  };
+  for (Eigen::Index v = 0; ragged && v < s.uv.rows(); ++v) {
+    const double x = s.uv(v, 0), y = s.uv(v, 1);
+    if (v % (nx + 1) == nx) s.uv(v, 0) -= burnt(y);
+    if (v / (nx + 1) == ny) s.uv(v, 1) -= burnt(x);
   }
   return s;
 }
