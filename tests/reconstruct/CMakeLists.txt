@@ -1,5 +1,5 @@
 recto_add_test(reconstruct_camera_test SOURCES camera_test.cpp DEPS recto::reconstruct LABELS reconstruct)
-recto_add_test(reconstruct_colmap_sfm_test SOURCES colmap_sfm_test.cpp DEPS recto::reconstruct LABELS reconstruct TIMEOUT 900)
+recto_add_test(reconstruct_colmap_sfm_test SOURCES colmap_sfm_test.cpp DEPS recto::reconstruct recto::capture LABELS reconstruct TIMEOUT 900)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs features2d)
 recto_add_test(reconstruct_affine_features_test SOURCES affine_features_test.cpp
                DEPS recto::reconstruct opencv_core opencv_imgproc opencv_imgcodecs opencv_features2d LABELS reconstruct)

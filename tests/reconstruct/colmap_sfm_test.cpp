@@ -8,6 +8,7 @@
 #include <fstream>
 #include <map>
 
+#include "recto/capture/image_probe.h"
 #include "recto/core/child_process.h"
 #include "test_support.h"
 
@@ -112,6 +113,44 @@ TEST_F(ColmapSfm, KermitRegistersEveryImageAndMatchesTheReference) {
     }
   }
   EXPECT_EQ(text->points.size(), sfm->model.points.size());
+}
+
+// The focal-drift guard, made to act on every camera (a drift limit of 1e-6): each camera is
+// set back to its photograph's EXIF focal length and keeps it through the second bundle
+// adjustment, every image stays registered, and the reprojection error stays that of a sound
+// model.
+TEST_F(ColmapSfm, TheFocalDriftGuardHoldsCamerasAtTheirExifFocalLength) {
+  if (!data) GTEST_SKIP() << "../shared/data is absent";
+  const fs::path images = *data / "multiview/kermit/images";
+  std::map<std::string, double> exif;
+  for (const auto& entry : fs::directory_iterator(images)) {
+    auto info = capture::probeImage(entry.path());
+    ASSERT_TRUE(info.isOk()) << entry.path();
+    if (auto f = capture::focalLengthPixels(info->exif, info->width)) exif[entry.path().filename().string()] = *f;
+  }
+  ASSERT_EQ(exif.size(), 11u) << "the kermit photographs carry their focal length in EXIF";
+  SfmOptions options;
+  options.threads = 2;
+  options.maxFocalDrift = 1e-6;
+  auto sfm = runColmapSfm(images, dir / "run", options, JobContext::none());
+  ASSERT_TRUE(sfm.isOk()) << sfm.error().message;
+  EXPECT_EQ(sfm->registeredImages, 11);
+  EXPECT_GE(sfm->focalResets, 1);
+  EXPECT_EQ(sfm->modelFolder.filename(), "sparse-guarded");
+  for (const Camera& c : sfm->model.cameras) {
+    EXPECT_NEAR(c.intrinsics.focalLength() / exif.at(c.imageName), 1.0, 1e-9) << c.imageName;
+  }
+  EXPECT_LT(sfm->model.meanReprojectionError(), 1.5);
+  // With the default limit the same photographs keep COLMAP's refinement: kermit's focal
+  // lengths do not drift by 10 %.
+  SfmOptions defaults;
+  defaults.threads = 2;
+  auto refined = runColmapSfm(images, dir / "run-default", defaults, JobContext::none());
+  ASSERT_TRUE(refined.isOk()) << refined.error().message;
+  EXPECT_EQ(refined->focalResets, 0);
+  bool moved = false;
+  for (const Camera& c : refined->model.cameras) moved |= std::abs(c.intrinsics.focalLength() / exif.at(c.imageName) - 1) > 1e-6;
+  EXPECT_TRUE(moved) << "COLMAP refined no focal length, so the guard's effect above proves nothing";
 }
 
 TEST_F(ColmapSfm, APhotographOfAnotherSceneIsLeftOutAfterTheRescueTriedIt) {

@@ -220,21 +220,26 @@ Result<SparseModel> readColmapModel(const fs::path& folder) {
   return model;
 }
 
-Status writeColmapModelText(const fs::path& folder, const SparseModel& model) {
-  std::error_code ec;
-  fs::create_directories(folder, ec);
+std::string colmapCamerasText(const SparseModel& model) {
   std::map<int, Intrinsics> intrinsics;
   for (const Camera& c : model.cameras) intrinsics[c.intrinsics.id] = c.intrinsics;
-  std::ostringstream cameras, images, points;
+  std::ostringstream cameras;
   cameras.precision(17);
-  images.precision(17);
-  points.precision(17);
   cameras << "# Camera list: CAMERA_ID, MODEL, WIDTH, HEIGHT, PARAMS[]\n# Number of cameras: " << intrinsics.size() << "\n";
   for (const auto& [id, c] : intrinsics) {
     cameras << id << ' ' << cameraModelName(c.model) << ' ' << c.width << ' ' << c.height;
     for (double p : c.params) cameras << ' ' << p;
     cameras << '\n';
   }
+  return cameras.str();
+}
+
+Status writeColmapModelText(const fs::path& folder, const SparseModel& model) {
+  std::error_code ec;
+  fs::create_directories(folder, ec);
+  std::ostringstream images, points;
+  images.precision(17);
+  points.precision(17);
   images << "# Image list: IMAGE_ID, QW, QX, QY, QZ, TX, TY, TZ, CAMERA_ID, NAME, then POINTS2D[] as (X, Y, POINT3D_ID)\n"
          << "# Number of images: " << model.cameras.size() << "\n";
   for (const Camera& c : model.cameras) {
@@ -248,7 +253,7 @@ Status writeColmapModelText(const fs::path& folder, const SparseModel& model) {
     points << p.id << ' ' << p.position.x() << ' ' << p.position.y() << ' ' << p.position.z() << ' ' << int(p.colour(0))
            << ' ' << int(p.colour(1)) << ' ' << int(p.colour(2)) << ' ' << p.error << '\n';
   }
-  if (auto s = writeFileDurably(folder / "cameras.txt", cameras.str()); !s) return s;
+  if (auto s = writeFileDurably(folder / "cameras.txt", colmapCamerasText(model)); !s) return s;
   if (auto s = writeFileDurably(folder / "images.txt", images.str()); !s) return s;
   return writeFileDurably(folder / "points3D.txt", points.str());
 }

@@ -1,6 +1,7 @@
 #include "recto/reconstruct/colmap_sfm.h"
 
 #include <chrono>
+#include <cmath>
 #include <functional>
 #include <map>
 #include <optional>
@@ -9,6 +10,7 @@
 
 #include "recto/capture/image_probe.h"
 #include "recto/core/child_process.h"
+#include "recto/core/durable_file.h"
 #include "recto/core/log.h"
 #include "recto/reconstruct/colmap_database.h"
 
@@ -95,7 +97,7 @@ Status keepLargestModel(const fs::path& sparse, SfmResult& result) {
 // COLMAP's own focal prior is the 35 mm equivalent over 35 mm, 2.9 % long for a full-frame
 // camera (measured on the synthetic sets, whose EXIF is exact); the focal plane's resolution,
 // or the 35 mm equivalent over the frame's 36 mm, gives the camera's focal length in pixels.
-Result<int> setExifFocalPriors(const fs::path& imageFolder, const fs::path& database) {
+Result<std::map<std::string, double>> setExifFocalPriors(const fs::path& imageFolder, const fs::path& database) {
   auto ids = readColmapImageIds(database);
   if (!ids) return ids.error();
   std::map<std::string, double> priors;
@@ -108,7 +110,7 @@ Result<int> setExifFocalPriors(const fs::path& imageFolder, const fs::path& data
   if (!changed) return changed.error();
   log::info("reconstruct", "focal length priors from EXIF for " + std::to_string(priors.size()) + " of " +
                                std::to_string(ids->size()) + " photographs (" + std::to_string(*changed) + " cameras)");
-  return *changed;
+  return priors;
 }
 
 // The photographs the mapper left out get affine-simulated features in place of COLMAP's, are
@@ -176,6 +178,59 @@ Result<int> rescueUnregistered(const fs::path& imageFolder, const fs::path& runF
   return gained;
 }
 
+// The focal-drift guard (SfmOptions::maxFocalDrift). A close-up of a nearly flat sheet lets
+// bundle adjustment trade focal length for distance, and the sheet's depth in it then comes out
+// scaled. Cameras whose focal length drifted that far are set back to their EXIF prior, and the
+// model (as text, tracks included) is bundle-adjusted again with every focal length held.
+// Returns how many cameras were reset.
+Result<int> guardFocalDrift(const fs::path& runFolder, const std::map<std::string, double>& priors, SfmResult& result,
+                            const SfmOptions& options, const fs::path& logFile, const JobContext& context) {
+  if (!(options.maxFocalDrift > 0) || priors.empty()) return 0;
+  SparseModel reset = result.model;
+  std::map<int, double> factor;  // camera id → prior / refined focal length
+  for (const Camera& c : reset.cameras) {
+    const auto prior = priors.find(c.imageName);
+    const double f = c.intrinsics.focalLength();
+    if (prior == priors.end() || !(f > 0) || std::abs(f / prior->second - 1) <= options.maxFocalDrift) continue;
+    factor[c.intrinsics.id] = prior->second / f;
+  }
+  if (factor.empty()) return 0;
+  for (Camera& c : reset.cameras) {
+    const auto k = factor.find(c.intrinsics.id);
+    if (k == factor.end()) continue;
+    const int focalParameters = c.intrinsics.model == CameraModel::Pinhole || c.intrinsics.model == CameraModel::OpenCV ? 2 : 1;
+    for (int p = 0; p < focalParameters; ++p) c.intrinsics.params[std::size_t(p)] *= k->second;
+  }
+  const fs::path guarded = runFolder / "sparse-guarded";
+  std::error_code ec;
+  fs::remove_all(guarded, ec);
+  fs::create_directories(guarded, ec);
+  if (ec) return Error{ErrorCode::Io, "cannot create " + guarded.string() + ": " + ec.message()};
+  const std::vector<Step> steps = {
+      {"model as text", "model_converter",
+       {"--input_path", result.modelFolder.string(), "--output_path", guarded.string(), "--output_type", "TXT"}, 1.0,
+       1.0, [](const std::string&) { return std::nullopt; }},
+      {"bundle adjustment with the focal lengths held", "bundle_adjuster",
+       {"--input_path", guarded.string(), "--output_path", guarded.string(), "--BundleAdjustment.refine_focal_length", "0"},
+       1.0, 1.0, [](const std::string&) { return std::nullopt; }},
+  };
+  if (auto s = runStep(steps[0], options, logFile, context); !s) return s.error();
+  if (auto s = writeFileDurably(guarded / "cameras.txt", colmapCamerasText(reset)); !s) return s.error();
+  if (context.stopRequested()) return Error{ErrorCode::Cancelled, "structure from motion cancelled"};
+  if (auto s = runStep(steps[1], options, logFile, context); !s) return s.error();
+  auto model = readColmapModel(guarded);
+  if (!model) return model.error();
+  if (model->cameras.size() != result.model.cameras.size()) {
+    return Error{ErrorCode::Internal, "the bundle adjustment after the focal-drift guard lost cameras; see " + logFile.string()};
+  }
+  log::info("reconstruct", std::to_string(factor.size()) + " cameras' focal lengths drifted more than " +
+                               std::to_string(int(std::lround(100 * options.maxFocalDrift))) +
+                               " % from their EXIF priors; set back and bundle-adjusted with focal lengths held");
+  result.model = std::move(model).value();
+  result.modelFolder = guarded;
+  return int(factor.size());
+}
+
 }  // namespace
 
 Result<std::string> colmapVersion(const std::string& executable, const fs::path& logFile) {
@@ -213,6 +268,7 @@ Status SfmOptions::Check() const {
   if (maxImageSize < 100) return Error{ErrorCode::BadInput, "SfmOptions.maxImageSize must be at least 100"};
   if (threads < 0) return Error{ErrorCode::BadInput, "SfmOptions.threads must not be negative"};
   if (minRegisteredImages < 2) return Error{ErrorCode::BadInput, "SfmOptions.minRegisteredImages must be at least 2"};
+  if (!(maxFocalDrift >= 0)) return Error{ErrorCode::BadInput, "SfmOptions.maxFocalDrift must not be negative"};
   if (auto s = rescueFeatures.Check(); !s) return s;
   return {};
 }
@@ -278,6 +334,7 @@ Result<SfmResult> runColmapSfm(const fs::path& imageFolder, const fs::path& runF
        }},
   };
   bool keepFocal = false;
+  std::map<std::string, double> exifPriors;
   for (Step& step : steps) {
     if (context.stopRequested()) return Error{ErrorCode::Cancelled, "structure from motion cancelled"};
     if (step.command == "mapper" && options.keepExifFocalLength) {
@@ -298,6 +355,7 @@ Result<SfmResult> runColmapSfm(const fs::path& imageFolder, const fs::path& runF
     if (step.command == "feature_extractor") {
       auto priors = setExifFocalPriors(imageFolder, database);
       if (!priors) return priors.error();
+      exifPriors = std::move(priors).value();
     }
   }
 
@@ -317,6 +375,13 @@ Result<SfmResult> runColmapSfm(const fs::path& imageFolder, const fs::path& runF
     } else {
       result.rescuedImages = *rescued;
     }
+  }
+  if (!keepFocal && !result.model.cameras.empty()) {
+    auto resets = guardFocalDrift(runFolder, exifPriors, result, options, logFile, context);
+    if (!resets && resets.error().code == ErrorCode::Cancelled) return resets.error();
+    // A failed guard costs the correction, not the run: the refined model stands.
+    if (!resets) log::warning("reconstruct", "focal-drift guard failed: " + resets.error().message);
+    else result.focalResets = *resets;
   }
   result.focalLengthsKept = keepFocal;
   result.registeredImages = int(result.model.cameras.size());

@@ -54,6 +54,7 @@ std::string ReconstructionReport::json() const {
       {"rescued_images", rescuedImages},
       {"affine_feature_images", affineImages},
       {"focal_lengths", focalLengthsKept ? "kept from EXIF" : "refined"},
+      {"focal_resets", focalResets},
       {"sparse_points", sparsePoints},
       {"dense_points", densePoints},
       {"triangles", triangles},
@@ -190,6 +191,7 @@ Result<ReconstructionReport> reconstructInto(const fs::path& imageFolder, const 
   report.rescuedImages = sfm->rescuedImages;
   report.affineImages = sfm->affineImages;
   report.focalLengthsKept = sfm->focalLengthsKept;
+  report.focalResets = sfm->focalResets;
   report.sparsePoints = Eigen::Index(sfm->model.points.size());
   report.reprojectionErrorPx = sfm->model.meanReprojectionError();
   SparseModel model = std::move(sfm->model);

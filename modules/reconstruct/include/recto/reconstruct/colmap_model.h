@@ -35,4 +35,7 @@ Result<SparseModel> readColmapModel(const std::filesystem::path& folder);
 /// Writes cameras.txt, images.txt and points3D.txt (without 2D observations) into `folder`.
 Status writeColmapModelText(const std::filesystem::path& folder, const SparseModel& model);
 
+/// COLMAP's cameras.txt for the model's intrinsics, one line per camera id.
+std::string colmapCamerasText(const SparseModel& model);
+
 }  // namespace recto::reconstruct

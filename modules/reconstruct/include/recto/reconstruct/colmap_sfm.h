@@ -52,6 +52,12 @@ struct SfmOptions {
   bool rescueUnregistered = true;
   /// The features of that rescue.
   AffineFeatureOptions rescueFeatures;
+  /// The focal-drift guard: a camera whose refined focal length ends farther than this
+  /// (relative) from its EXIF prior is set back to the prior, and the model is bundle-adjusted
+  /// again with every focal length held (default 0.1; 0: never). A real lens's EXIF focal
+  /// length is rounded to the millimetre and breathes with focus by a few per cent, so smaller
+  /// drifts are refinement, not error; the synthetic set's close-ups drifted by 11–63 %.
+  double maxFocalDrift = 0.1;
   [[nodiscard]] Status Check() const;
 };
 
@@ -66,6 +72,7 @@ struct SfmResult {
   int affineImages = 0;                 ///< photographs given affine-simulated features
   bool rescueRan = false;               ///< some images were left out and the rescue ran
   std::string rescueProblem;            ///< why the rescue failed (the mapper's model stands); or empty
+  int focalResets = 0;                  ///< cameras the focal-drift guard set back to their prior
   double seconds = 0.0;
 };
 

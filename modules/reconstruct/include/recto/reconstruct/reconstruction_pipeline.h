@@ -59,6 +59,7 @@ struct ReconstructionReport {
   int images = 0;
   int registeredImages = 0;
   int rescuedImages = 0;          ///< of them, registered by the affine-feature rescue
+  int focalResets = 0;            ///< cameras the focal-drift guard set back to their EXIF prior
   int affineImages = 0;           ///< photographs matched with affine-simulated features
   bool focalLengthsKept = false;  ///< EXIF focal lengths kept rather than refined
   Eigen::Index sparsePoints = 0;
