@@ -97,6 +97,7 @@ Status keepLargestModel(const fs::path& sparse, SfmResult& result) {
 // COLMAP's own focal prior is the 35 mm equivalent over 35 mm, 2.9 % long for a full-frame
 // camera (measured on the synthetic sets, whose EXIF is exact); the focal plane's resolution,
 // or the 35 mm equivalent over the frame's 36 mm, gives the camera's focal length in pixels.
+// Returns the priors set, by image name.
 Result<std::map<std::string, double>> setExifFocalPriors(const fs::path& imageFolder, const fs::path& database) {
   auto ids = readColmapImageIds(database);
   if (!ids) return ids.error();

@@ -64,7 +64,7 @@ struct SfmOptions {
 /// What runColmapSfm produced.
 struct SfmResult {
   SparseModel model;                   ///< the largest registered model
-  std::filesystem::path modelFolder;   ///< runFolder/sparse/0 (binary model)
+  std::filesystem::path modelFolder;   ///< the model it came from: runFolder/sparse/N (binary), sparse-rescued or sparse-guarded (text)
   int inputImages = 0;
   int registeredImages = 0;
   int rescuedImages = 0;                ///< registered only by the affine-feature rescue
