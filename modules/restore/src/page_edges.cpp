@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 #include <Eigen/Eigenvalues>
 
@@ -22,26 +23,38 @@ namespace {
 
 enum class Course { None, Horizontal, Vertical };
 
-// Arc length along a closed outline from vertex `from` forward to vertex `to`; `arc` holds each
-// vertex's arc length from vertex 0, `total` the loop's length.
-double forwardArc(const std::vector<double>& arc, double total, int from, int to) {
-  const double d = arc[std::size_t(to)] - arc[std::size_t(from)];
-  return d >= 0 ? d : d + total;
-}
+// A closed outline: its vertices' positions and arc lengths from vertex 0.
+struct Outline {
+  std::vector<Eigen::Vector2d> p;
+  std::vector<double> arc;
+  double total = 0;  // the loop's length
+
+  [[nodiscard]] int size() const { return int(p.size()); }
+  // Arc length from vertex `from` forward to vertex `to`.
+  [[nodiscard]] double forward(int from, int to) const {
+    const double d = arc[std::size_t(to)] - arc[std::size_t(from)];
+    return d >= 0 ? d : d + total;
+  }
+  // The stretch first..last (forward) widened by up to `reach` of arc at each end, never
+  // round the whole loop.
+  [[nodiscard]] std::pair<int, int> widened(int first, int last, double reach) const {
+    const int n = size();
+    int a = first, b = last;
+    while (forward((a - 1 + n) % n, first) <= reach && (a - 1 + n) % n != b) a = (a - 1 + n) % n;
+    while (forward(last, (b + 1) % n) <= reach && (b + 1) % n != a) b = (b + 1) % n;
+    return {a, b};
+  }
+};
 
 // The outline stretch of about `window` around each vertex of a closed loop: straight within
 // the tolerance, and which way it runs.
-std::vector<Course> stretchCourses(const std::vector<Eigen::Vector2d>& p, const std::vector<double>& arc, double total,
-                                   const PageEdgeOptions& options) {
-  const int n = int(p.size());
-  const double half = 0.5 * options.windowMm;
+std::vector<Course> stretchCourses(const Outline& outline, const PageEdgeOptions& options) {
+  const int n = outline.size();
+  const auto& p = outline.p;
   const double maxAngle = options.maxAngleDeg * std::numbers::pi / 180.0;
   std::vector<Course> course(std::size_t(n), Course::None);
-  const auto along = [&](int from, int to) { return forwardArc(arc, total, from, to); };
   for (int i = 0; i < n; ++i) {
-    int first = i, last = i;
-    while (along((first - 1 + n) % n, i) <= half && (first - 1 + n) % n != last) first = (first - 1 + n) % n;
-    while (along(i, (last + 1) % n) <= half && (last + 1) % n != first) last = (last + 1) % n;
+    const auto [first, last] = outline.widened(i, i, 0.5 * options.windowMm);
     std::vector<int> members;
     for (int k = first;; k = (k + 1) % n) {
       members.push_back(k);
@@ -49,7 +62,7 @@ std::vector<Course> stretchCourses(const std::vector<Eigen::Vector2d>& p, const 
     }
     if (members.size() < 4) continue;
     // A zigzag or a stretch folded back on itself is not an edge, however thin.
-    if ((p[std::size_t(last)] - p[std::size_t(first)]).norm() < 0.8 * along(first, last)) continue;
+    if ((p[std::size_t(last)] - p[std::size_t(first)]).norm() < 0.8 * outline.forward(first, last)) continue;
     Eigen::Vector2d mean = Eigen::Vector2d::Zero();
     for (int k : members) mean += p[std::size_t(k)];
     mean /= double(members.size());
@@ -77,33 +90,35 @@ Result<PageEdges> findIntactEdges(const Eigen::MatrixX3i& F, const Eigen::Matrix
   PageEdges out;
   const auto loops = mesh::boundaryLoops(F, int(uv.rows()));
   // The outline is the loop that spans the page; the others are holes.
-  const std::vector<int>* outline = nullptr;
+  const std::vector<int>* loop = nullptr;
   double widest = -1;
-  for (const auto& loop : loops) {
+  for (const auto& candidate : loops) {
     Eigen::Vector2d lo = Eigen::Vector2d::Constant(1e300), hi = -lo;
-    for (int v : loop) {
+    for (int v : candidate) {
       lo = lo.cwiseMin(uv.row(v).transpose());
       hi = hi.cwiseMax(uv.row(v).transpose());
     }
-    if (const double area = (hi - lo).prod(); loop.size() >= 3 && area > widest) {
+    if (const double area = (hi - lo).prod(); candidate.size() >= 3 && area > widest) {
       widest = area;
-      outline = &loop;
+      loop = &candidate;
     }
   }
-  if (!outline) return out;
-  const int n = int(outline->size());
-  std::vector<Eigen::Vector2d> p(static_cast<std::size_t>(n));
-  std::vector<double> arc(std::size_t(n), 0.0);
+  if (!loop) return out;
+  const int n = int(loop->size());
+  Outline outline;
+  outline.p.resize(std::size_t(n));
+  outline.arc.assign(std::size_t(n), 0.0);
+  auto& p = outline.p;
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();
   for (int i = 0; i < n; ++i) {
-    p[std::size_t(i)] = uv.row((*outline)[std::size_t(i)]).transpose();
+    p[std::size_t(i)] = uv.row((*loop)[std::size_t(i)]).transpose();
     if (!p[std::size_t(i)].allFinite()) return Error{ErrorCode::BadInput, "the page map has non-finite positions"};
-    if (i > 0) arc[std::size_t(i)] = arc[std::size_t(i) - 1] + (p[std::size_t(i)] - p[std::size_t(i) - 1]).norm();
+    if (i > 0) outline.arc[std::size_t(i)] = outline.arc[std::size_t(i) - 1] + (p[std::size_t(i)] - p[std::size_t(i) - 1]).norm();
     centre += p[std::size_t(i)] / double(n);
   }
-  const double total = arc.back() + (p.front() - p.back()).norm();
-  if (total < 2 * options.windowMm) return out;
-  const std::vector<Course> course = stretchCourses(p, arc, total, options);
+  outline.total = outline.arc.back() + (p.front() - p.back()).norm();
+  if (outline.total < 2 * options.windowMm) return out;
+  const std::vector<Course> course = stretchCourses(outline, options);
 
   // A corner of one face at each outline vertex, for its surface point.
   std::vector<SurfacePoint> at(std::size_t(uv.rows()));
@@ -123,7 +138,6 @@ Result<PageEdges> findIntactEdges(const Eigen::MatrixX3i& F, const Eigen::Matrix
     if (course[std::size_t(i)] != course[std::size_t((i + n - 1) % n)]) start = i;
   }
   if (start < 0) return out;
-  const double half = 0.5 * options.windowMm;
   int tops = 0, bottoms = 0, lefts = 0, rights = 0;
   for (int k = 0; k < n;) {
     const int first = (start + k) % n;
@@ -134,11 +148,8 @@ Result<PageEdges> findIntactEdges(const Eigen::MatrixX3i& F, const Eigen::Matrix
     if (c == Course::None) continue;
     const int last = (first + length - 1) % n;
     // Each member's whole stretch was straight: the run covers half a window beyond its ends.
-    const auto forward = [&](int from, int to) { return forwardArc(arc, total, from, to); };
-    int a = first, b = last;
-    while (forward((a - 1 + n) % n, first) <= half && (a - 1 + n) % n != b) a = (a - 1 + n) % n;
-    while (forward(last, (b + 1) % n) <= half && (b + 1) % n != a) b = (b + 1) % n;
-    if (forward(a, b) < options.minLengthMm) continue;
+    const auto [a, b] = outline.widened(first, last, 0.5 * options.windowMm);
+    if (outline.forward(a, b) < options.minLengthMm) continue;
     std::vector<int> picked;
     double since = 0;
     for (int v = a;; v = (v + 1) % n) {
@@ -158,7 +169,7 @@ Result<PageEdges> findIntactEdges(const Eigen::MatrixX3i& F, const Eigen::Matrix
       return c == Course::Horizontal ? p[std::size_t(x)].x() < p[std::size_t(y)].x() : p[std::size_t(x)].y() > p[std::size_t(y)].y();
     });
     std::vector<SurfacePoint> points;
-    for (int v : picked) points.push_back(at[std::size_t((*outline)[std::size_t(v)])]);
+    for (int v : picked) points.push_back(at[std::size_t((*loop)[std::size_t(v)])]);
     if (c == Course::Horizontal) {
       const bool top = mean.y() > centre.y();
       TextLine line;
