@@ -3,6 +3,8 @@ recto_add_test(reconstruct_colmap_sfm_test SOURCES colmap_sfm_test.cpp DEPS rect
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs features2d)
 recto_add_test(reconstruct_affine_features_test SOURCES affine_features_test.cpp
                DEPS recto::reconstruct opencv_core opencv_imgproc opencv_imgcodecs opencv_features2d LABELS reconstruct)
+recto_add_test(reconstruct_checker_corners_test SOURCES checker_corners_test.cpp
+               DEPS recto::reconstruct opencv_core opencv_imgcodecs LABELS reconstruct)
 recto_add_test(reconstruct_colmap_database_test SOURCES colmap_database_test.cpp DEPS recto::reconstruct recto::db
                LABELS reconstruct)
 recto_add_test(reconstruct_visibility_test SOURCES visibility_test.cpp DEPS recto::reconstruct LABELS reconstruct)
@@ -30,12 +32,12 @@ add_test(NAME reconstruct_surface_mesher_slow COMMAND reconstruct_surface_mesher
 set_tests_properties(reconstruct_surface_mesher_slow PROPERTIES TIMEOUT 1800 LABELS "reconstruct;slow")
 if(TARGET recto_synth)
   recto_add_test(reconstruct_sheet_cleanup_test SOURCES sheet_cleanup_test.cpp
-                 DEPS recto::reconstruct recto::synth LABELS reconstruct)
+                 DEPS recto::reconstruct recto::synth nlohmann_json::nlohmann_json LABELS reconstruct)
   set_property(TEST reconstruct_sheet_cleanup_test APPEND PROPERTY ENVIRONMENT "GTEST_FILTER=SheetCleanup.*")
   add_test(NAME reconstruct_sheet_chain_slow COMMAND reconstruct_sheet_cleanup_test --gtest_filter=SheetChain.*)
   set_tests_properties(reconstruct_sheet_chain_slow PROPERTIES TIMEOUT 1800 LABELS "reconstruct;slow")
   recto_add_test(reconstruct_metric_scale_test SOURCES metric_scale_test.cpp
-                 DEPS recto::reconstruct recto::synth LABELS reconstruct)
+                 DEPS recto::reconstruct recto::synth nlohmann_json::nlohmann_json LABELS reconstruct)
   set_property(TEST reconstruct_metric_scale_test APPEND PROPERTY ENVIRONMENT "GTEST_FILTER=MetricScale.*")
   add_test(NAME reconstruct_metric_scale_slow COMMAND reconstruct_metric_scale_test --gtest_filter=CheckerFolio.*)
   set_tests_properties(reconstruct_metric_scale_slow PROPERTIES TIMEOUT 1800 LABELS "reconstruct;slow")

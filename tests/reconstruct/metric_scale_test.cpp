@@ -5,7 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <random>
+
+#include <nlohmann/json.hpp>
 
 #include "recto/synth/synthesize.h"
 #include "test_support.h"
@@ -113,7 +116,7 @@ class CheckerFolio : public ::testing::Test {
 };
 recto::test::TempDir* CheckerFolio::dir_ = nullptr;
 
-TEST_F(CheckerFolio, ScaleOfTheCheckerWithinOnePercent) {
+TEST_F(CheckerFolio, ScaleOfTheCheckerWithinAThirdOfAPercent) {
   auto truth = readColmapModel(folio() / "truth");
   ASSERT_TRUE(truth.isOk()) << truth.error().message;
   // "The model": the true cameras and points with every length multiplied by k.
@@ -130,15 +133,71 @@ TEST_F(CheckerFolio, ScaleOfTheCheckerWithinOnePercent) {
   std::cout << "checker scale " << scale->mmPerUnit << " mm/unit (truth " << truthScale << "), error "
             << 100 * relError << " %, reported 1σ " << 100 * scale->relativeUncertainty << " %, " << scale->views
             << " views, " << scale->rmsReprojectionPx << " px\n";
-  EXPECT_LT(relError, 0.01);
+  // mcc's own corners alone were 0.7 % off here; aligned to the patch grid, under 0.1 %.
+  EXPECT_LT(relError, 0.003);
   EXPECT_GE(scale->views, 2);
+  EXPECT_EQ(scale->refinedViews, scale->views);
   EXPECT_GT(scale->relativeUncertainty, 0.0);
   EXPECT_LT(scale->relativeUncertainty, 0.01);
   // The reported uncertainty covers the actual error (3σ, with a floor for a lucky tiny σ).
   EXPECT_LT(relError, 3 * scale->relativeUncertainty + 0.002);
-  // The triangulated card lies on the table (z = 0.8 mm in the world): mcc's corners scatter by
-  // a few pixels, so with two or three views only roughly.
-  for (const auto& c : scale->checkerCorners) EXPECT_NEAR(c.z() / k, 0.8, 10.0);
+  // The triangulated card lies on the table (z = 0.8 mm in the world); mcc's corners alone,
+  // a few pixels off, put it up to 10 mm above or below.
+  for (const auto& c : scale->checkerCorners) EXPECT_NEAR(c.z() / k, 0.8, 1.5);
+}
+
+// The true box: mcc's box around the grid of the scene's patch centres, through the true cameras.
+std::array<Eigen::Vector3d, 4> trueBoxCorners(const fs::path& folio, double pitchMm) {
+  std::ifstream in(folio / "truth" / "scene.json");
+  const auto scene = nlohmann::json::parse(in);
+  const auto& ck = scene.at("colour_checker");
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  for (const auto& p : ck.at("patches")) {
+    centre += Eigen::Vector3d(p.at("centre_mm")[0].get<double>(), p.at("centre_mm")[1].get<double>(),
+                              p.at("centre_mm")[2].get<double>());
+  }
+  centre /= double(ck.at("patches").size());
+  const auto axis = [&](const char* name) {
+    const auto& a = ck.at(name);
+    return Eigen::Vector3d(a[0].get<double>(), a[1].get<double>(), a[2].get<double>());
+  };
+  const Eigen::Vector3d x = axis("axis_x") * (kCheckerBoxWidthPitches * pitchMm / 2);
+  const Eigen::Vector3d y = axis("axis_y") * (kCheckerBoxHeightPitches * pitchMm / 2);
+  return {centre - x - y, centre + x - y, centre + x + y, centre - x + y};
+}
+
+TEST_F(CheckerFolio, RefinedCornersAreTheTrueBoxToASubPixel) {
+  auto truth = readColmapModel(folio() / "truth");
+  ASSERT_TRUE(truth.isOk()) << truth.error().message;
+  CheckerScaleOptions options;
+  const auto box = trueBoxCorners(folio(), options.grid.pitchMm);
+  options.refineCorners = false;
+  auto mcc = detectColourChecker(*truth, folio() / "images", options);
+  options.refineCorners = true;
+  auto refined = detectColourChecker(*truth, folio() / "images", options);
+  ASSERT_TRUE(mcc.isOk() && refined.isOk());
+  ASSERT_EQ(mcc->size(), refined->size());
+  ASSERT_GE(refined->size(), 2U);
+  // Distance of each corner to the nearest true one (a card seen turned lists them turned).
+  const auto rms = [&](const CheckerObservation& o) {
+    const Camera& cam = truth->cameras[std::size_t(o.cameraIndex)];
+    double sum = 0;
+    for (const auto& c : o.corners) {
+      double best = 1e300;
+      for (const auto& X : box) best = std::min(best, (cam.project(X) - c).norm());
+      sum += best * best;
+    }
+    return std::sqrt(sum / 4);
+  };
+  for (std::size_t i = 0; i < refined->size(); ++i) {
+    const double before = rms((*mcc)[i]), after = rms((*refined)[i]);
+    std::cout << truth->cameras[std::size_t((*refined)[i].cameraIndex)].imageName << ": mcc " << before
+              << " px, refined " << after << " px\n";
+    EXPECT_TRUE((*refined)[i].refined);
+    EXPECT_FALSE((*mcc)[i].refined);
+    // mcc's box here: 3–6 px off; aligned to the grid through the lens model: 0.07–0.15 px.
+    EXPECT_LT(after, 0.3);
+  }
 }
 
 TEST_F(CheckerFolio, PhotographsWithoutACheckerAreNotFound) {

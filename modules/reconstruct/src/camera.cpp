@@ -1,5 +1,7 @@
 #include "recto/reconstruct/camera.h"
 
+#include <Eigen/LU>
+
 namespace recto::reconstruct {
 
 const char* cameraModelName(CameraModel model) {
@@ -69,6 +71,24 @@ Eigen::Vector2d Intrinsics::project(const Eigen::Vector3d& p) const {
     }
   }
   return {0, 0};
+}
+
+Eigen::Vector2d Intrinsics::normalisedRay(const Eigen::Vector2d& pixel) const {
+  const bool twoFocals = model == CameraModel::Pinhole || model == CameraModel::OpenCV;
+  const double f = focalLength();
+  const double cx = params.size() > 2 ? params[twoFocals ? 2 : 1] : width / 2.0;
+  const double cy = params.size() > 2 ? params[twoFocals ? 3 : 2] : height / 2.0;
+  Eigen::Vector2d x((pixel.x() - cx) / f, (pixel.y() - cy) / f);
+  for (int it = 0; it < 10; ++it) {
+    const Eigen::Vector2d r = project(Eigen::Vector3d(x.x(), x.y(), 1.0)) - pixel;
+    if (r.norm() < 1e-9) break;
+    const double h = 1e-7;
+    Eigen::Matrix2d J;
+    J.col(0) = (project(Eigen::Vector3d(x.x() + h, x.y(), 1.0)) - pixel - r) / h;
+    J.col(1) = (project(Eigen::Vector3d(x.x(), x.y() + h, 1.0)) - pixel - r) / h;
+    x -= J.fullPivLu().solve(r);
+  }
+  return x;
 }
 
 Eigen::Vector2d Camera::project(const Eigen::Vector3d& world, bool* inFront) const {

@@ -12,32 +12,12 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/mcc.hpp>
 
+#include "checker_corners_cv.h"
 #include "recto/core/log.h"
 
 namespace recto::reconstruct {
 namespace fs = std::filesystem;
 namespace {
-
-// Normalised image coordinates (x/z, y/z) whose projection is `pixel`: the pinhole inverse,
-// refined by Gauss–Newton through the camera's own distortion model.
-Eigen::Vector2d undistortedRay(const Intrinsics& K, const Eigen::Vector2d& pixel) {
-  const double f = K.focalLength();
-  const double cx = K.params.size() > 2 ? K.params[K.model == CameraModel::Pinhole || K.model == CameraModel::OpenCV ? 2 : 1]
-                                        : K.width / 2.0;
-  const double cy = K.params.size() > 2 ? K.params[K.model == CameraModel::Pinhole || K.model == CameraModel::OpenCV ? 3 : 2]
-                                        : K.height / 2.0;
-  Eigen::Vector2d x((pixel.x() - cx) / f, (pixel.y() - cy) / f);
-  for (int it = 0; it < 10; ++it) {
-    const Eigen::Vector2d r = K.project(Eigen::Vector3d(x.x(), x.y(), 1.0)) - pixel;
-    if (r.norm() < 1e-9) break;
-    const double h = 1e-7;
-    Eigen::Matrix2d J;
-    J.col(0) = (K.project(Eigen::Vector3d(x.x() + h, x.y(), 1.0)) - pixel - r) / h;
-    J.col(1) = (K.project(Eigen::Vector3d(x.x(), x.y() + h, 1.0)) - pixel - r) / h;
-    x -= J.fullPivLu().solve(r);
-  }
-  return x;
-}
 
 double reprojectionRms(const std::vector<const Camera*>& cameras, const std::vector<Eigen::Vector2d>& pixels,
                        const Eigen::Vector3d& X) {
@@ -113,7 +93,7 @@ PairScale pairScale(const std::array<Eigen::Vector3d, 4>& X, double pitchMm) {
 }  // namespace
 
 Status CheckerScaleOptions::Check() const {
-  if (!(patchPitchMm > 0)) return Error{ErrorCode::BadInput, "CheckerScaleOptions.patchPitchMm must be positive"};
+  if (auto s = grid.Check(); !s) return s;
   if (maxImages < 0) return Error{ErrorCode::BadInput, "CheckerScaleOptions.maxImages must not be negative"};
   if (detectionMaxSide < 200) return Error{ErrorCode::BadInput, "CheckerScaleOptions.detectionMaxSide must be at least 200"};
   if (!(maxReprojectionErrorPx > 0)) {
@@ -132,7 +112,7 @@ Result<Eigen::Vector3d> triangulatePoint(const std::vector<const Camera*>& camer
     Eigen::Matrix<double, 3, 4> P;
     P.leftCols<3>() = cameras[i]->R();
     P.col(3) = cameras[i]->translation;
-    const Eigen::Vector2d x = undistortedRay(cameras[i]->intrinsics, pixels[i]);
+    const Eigen::Vector2d x = cameras[i]->intrinsics.normalisedRay(pixels[i]);
     A.row(Eigen::Index(2 * i)) = x.x() * P.row(2) - P.row(0);
     A.row(Eigen::Index(2 * i + 1)) = x.y() * P.row(2) - P.row(1);
   }
@@ -223,6 +203,16 @@ Result<std::vector<CheckerObservation>> detectColourChecker(const SparseModel& m
     for (int i = 0; i < 4; ++i) {
       o.corners[std::size_t(i)] = Eigen::Vector2d((box[std::size_t(i)].x + 0.5) * sx, (box[std::size_t(i)].y + 0.5) * sy);
     }
+    if (options.refineCorners) {
+      cv::Mat grey;
+      cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
+      if (auto refined = detail::refineCheckerCorners(grey, o.corners, options.grid, &cam.intrinsics)) {
+        o.corners = refined->corners;
+        o.refined = true;
+      } else {
+        log::warning("reconstruct", cam.imageName + ": " + refined.error().message + "; mcc's corners kept");
+      }
+    }
     found.push_back(o);
   }
   context.progress(1.0, "colour checker detection");
@@ -295,7 +285,7 @@ Result<MetricScale> scaleFromCheckerObservations(const SparseModel& model,
   }
   const CornerFit fit = fitCorners(model, observations, use, shift);
   if (!fit.ok) return Error{ErrorCode::BadInput, "the colour checker's corners cannot be triangulated"};
-  const PairScale all = pairScale(fit.corners, options.patchPitchMm);
+  const PairScale all = pairScale(fit.corners, options.grid.pitchMm);
   if (!(all.scale > 0) || !std::isfinite(all.scale)) {
     return Error{ErrorCode::BadInput, "the triangulated colour checker is degenerate"};
   }
@@ -309,7 +299,7 @@ Result<MetricScale> scaleFromCheckerObservations(const SparseModel& model,
         if (i != drop) sub.push_back(use[i]);
       }
       auto f = fitCorners(model, observations, sub, shift);
-      if (f.ok) s.push_back(pairScale(f.corners, options.patchPitchMm).scale);
+      if (f.ok) s.push_back(pairScale(f.corners, options.grid.pitchMm).scale);
     }
     if (s.size() >= 2) {
       const double mean = std::accumulate(s.begin(), s.end(), 0.0) / double(s.size());
@@ -322,6 +312,7 @@ Result<MetricScale> scaleFromCheckerObservations(const SparseModel& model,
   out.mmPerUnit = all.scale;
   out.relativeUncertainty = std::sqrt(all.sigma * all.sigma + jackVar) / all.scale;
   out.views = int(use.size());
+  for (int v : use) out.refinedViews += observations[std::size_t(v)].refined ? 1 : 0;
   out.rmsReprojectionPx = fit.rms;
   out.checkerCorners = fit.corners;
   log::info("reconstruct", "metric scale " + std::to_string(out.mmPerUnit) + " mm/unit ± " +

@@ -64,6 +64,7 @@ std::string ReconstructionReport::json() const {
         {"mm_per_unit", scale.mmPerUnit},
         {"relative_uncertainty", scale.relativeUncertainty},
         {"views", scale.views},
+        {"refined_views", scale.refinedViews},
         {"rms_reprojection_px", scale.rmsReprojectionPx}}},
       {"frame", tableFound ? "mm, table plane z = 0, z up" : "mm, COLMAP's orientation"},
       {"cleanup",

@@ -39,6 +39,9 @@ struct Intrinsics {
   [[nodiscard]] Eigen::Vector2d project(const Eigen::Vector3d& cameraPoint) const;
   /// Mean focal length in pixels.
   [[nodiscard]] double focalLength() const;
+  /// The inverse of project: normalised image coordinates (x/z, y/z) of the ray through
+  /// `pixel`, by Gauss–Newton through the model's distortion from the pinhole inverse.
+  [[nodiscard]] Eigen::Vector2d normalisedRay(const Eigen::Vector2d& pixel) const;
 };
 
 /// One registered photograph.

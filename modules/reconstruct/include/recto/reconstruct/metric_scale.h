@@ -14,6 +14,7 @@
 #include "recto/core/job_context.h"
 #include "recto/core/result.h"
 #include "recto/mesh/triangle_mesh.h"
+#include "recto/reconstruct/checker_corners.h"
 #include "recto/reconstruct/camera.h"
 #include "recto/reconstruct/colmap_model.h"
 
@@ -21,10 +22,14 @@ namespace recto::reconstruct {
 
 /// Options of the colour checker scale.
 struct CheckerScaleOptions {
-  /// Centre-to-centre distance of neighbouring patches on the real card, mm (default 18, the
-  /// card the synthetic folios and a ColorChecker Classic Mini-sized target carry). mcc fits
-  /// its model of the 6 × 4 grid to the patches, so only the pitch fixes the size it reports.
-  double patchPitchMm = 18.0;
+  /// The real card's patch grid (default pitch 18 mm, patches 16 mm: the card the synthetic
+  /// folios and a ColorChecker Classic Mini-sized target carry). mcc fits its model of the
+  /// 6 × 4 grid to the patches, so only the pitch fixes the size it reports; the patch side
+  /// shapes the grid that refineCorners aligns.
+  CheckerGrid grid;
+  /// Align the patch grid to each photograph for sub-pixel corners (checker_corners.h; default
+  /// on). Off: mcc's box as it reports it, a few pixels off.
+  bool refineCorners = true;
   /// Photographs searched for the card, at most (default 12, the overview images come first
   /// when the model is sorted by name; 0: all).
   int maxImages = 12;
@@ -45,6 +50,7 @@ struct CheckerObservation {
   int cameraIndex = -1;                    ///< index into SparseModel::cameras
   std::array<Eigen::Vector2d, 4> corners;  ///< full-resolution pixels
   double cost = 0.0;                       ///< mcc's fit cost (smaller is better)
+  bool refined = false;                    ///< corners aligned to the patch grid (else mcc's)
 };
 
 /// What a scale measurement found.
@@ -52,15 +58,11 @@ struct MetricScale {
   double mmPerUnit = 1.0;            ///< millimetres per model unit
   double relativeUncertainty = 0.0;  ///< 1σ of mmPerUnit divided by mmPerUnit
   int views = 0;                     ///< photographs that contributed
+  int refinedViews = 0;              ///< of those, with corners aligned to the patch grid
   double rmsReprojectionPx = 0.0;    ///< of the triangulated corners over those views
   std::array<Eigen::Vector3d, 4> checkerCorners;  ///< model units (checker method only)
   std::string method;                ///< "colour checker" or "two points"
 };
-
-/// Size of mcc's MCC24 "box" in patch pitches: its model puts the box 1.5 units beyond the
-/// outer patch centres on a 2.75-unit pitch (box 16.75 × 11.25 units).
-inline constexpr double kCheckerBoxWidthPitches = 16.75 / 2.75;
-inline constexpr double kCheckerBoxHeightPitches = 11.25 / 2.75;
 
 /// Runs mcc on the photographs of `model` (files imageFolder/imageName). NotFound when no
 /// photograph shows a card (or the image folder is missing), Io for an unreadable image.
