@@ -175,6 +175,7 @@ int textureAgainstPage(const fs::path& run, const fs::path& folio, const Eigen::
   // know, beyond what the camera and ICP alignment fixed); the NCC at what it leaves is the
   // placement error of the texture itself.
   std::vector<double> global;
+  double pageScale = 0;
   if (centres.size() >= 3) {
     Eigen::MatrixXd A(2, Eigen::Index(centres.size())), B(2, Eigen::Index(centres.size()));
     for (std::size_t i = 0; i < centres.size(); ++i) {
@@ -182,6 +183,7 @@ int textureAgainstPage(const fs::path& run, const fs::path& folio, const Eigen::
       B.col(Eigen::Index(i)) = moved[i];
     }
     const Eigen::MatrixXd S = Eigen::umeyama(A, B, true);
+    pageScale = std::sqrt(std::abs(S.block<2, 2>(0, 0).determinant()));
     for (std::size_t i = 0; i < centres.size(); ++i) {
       const Eigen::Vector2d& c = centres[i];
       const Eigen::Vector2d shift(S(0, 0) * c.x() + S(0, 1) * c.y() + S(0, 2) - c.x(),
@@ -205,6 +207,15 @@ int textureAgainstPage(const fs::path& run, const fs::path& folio, const Eigen::
               reconstruct::test::quantile(global, 0.5), reconstruct::test::quantile(global, 0.1),
               reconstruct::test::quantile(shiftMm, 0.5), reconstruct::test::quantile(shifted, 0.5),
               reconstruct::test::quantile(shifted, 0.1));
+  // The texture at true page point c shows the page at σc: the aligned sheet is 1/σ of its
+  // true size along itself. With the camera fit's scale that is the sheet's own metric scale,
+  // which the surface distances cannot see (a sheet too small along itself lies on the true
+  // surface) and which the camera fit mixes with where COLMAP put the cameras along their axes.
+  if (pageScale > 0) {
+    const double cameraScale = std::cbrt(aligned.block<3, 3>(0, 0).determinant());
+    std::printf("the sheet's own scale error along the page %.2f %% (page similarity of the texture %.5f)\n",
+                (1.0 / (cameraScale * pageScale) - 1.0) * 100.0, pageScale);
+  }
   return 0;
 }
 
