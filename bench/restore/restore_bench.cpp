@@ -39,6 +39,8 @@ int main(int argc, char** argv) {
   std::uint64_t seed = 1;
   std::string preset = "crumpled";
   double dpi = 600;
+  // The editor's options (RestoreOptions::forEditing) unless --continuation says otherwise.
+  double continuationMm = recto::restore::RestoreOptions::forEditing().field.directionContinuationMm;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     const auto next = [&]() -> std::string {
@@ -57,8 +59,11 @@ int main(int argc, char** argv) {
       preset = next();
     } else if (a == "--dpi") {
       dpi = std::stod(next());
+    } else if (a == "--continuation") {
+      continuationMm = std::stod(next());
     } else {
-      die("unknown option " + a + " (--triangles N --runs N --raster-runs N --seed N --preset P --dpi D)");
+      die("unknown option " + a +
+          " (--triangles N --runs N --raster-runs N --seed N --preset P --dpi D --continuation MM)");
     }
   }
   using namespace recto;
@@ -102,7 +107,9 @@ int main(int argc, char** argv) {
               static_cast<long long>(sheet->F.rows()), base.lines.size(), withheld.size(), base.scales.size());
 
   auto t = Clock::now();
-  auto restorer = restore::Restorer::create(sheet->V, sheet->F);
+  restore::RestoreOptions restoreOptions = restore::RestoreOptions::forEditing();
+  restoreOptions.field.directionContinuationMm = continuationMm;
+  auto restorer = restore::Restorer::create(sheet->V, sheet->F, restoreOptions);
   if (!restorer) die(restorer.error().message);
   const double createMs = msSince(t);
   if (auto s = restorer->setConstraints(base); !s) die(s.error().message);
@@ -128,7 +135,7 @@ int main(int argc, char** argv) {
   }
   // Reference: the same final constraint set solved cold on a fresh Restorer.
   for (int i = 0; i < std::min(runs, 3); ++i) {
-    auto fresh = restore::Restorer::create(sheet->V, sheet->F);
+    auto fresh = restore::Restorer::create(sheet->V, sheet->F, restoreOptions);
     if (!fresh) die(fresh.error().message);
     if (auto s = fresh->setConstraints(restorer->constraints()); !s) die(s.error().message);
     t = Clock::now();

@@ -1,6 +1,8 @@
 // Direction fields: a constant field on a plane, and parallel transport across a bent strip.
 #include <gtest/gtest.h>
 
+#include <iostream>
+#include <limits>
 #include <utility>
 
 #include "recto/param/direction_field.h"
@@ -17,9 +19,13 @@ TEST(DirectionField, ReproducesAConstantFieldOnAPlane) {
   const std::vector<int> faces{0, 101, 377, 599};
   Eigen::MatrixX3d dirs(4, 3);
   for (int i = 0; i < 4; ++i) dirs.row(i) = (i + 1.0) * d.transpose();  // lengths do not matter
-  auto r = directionField(V, grid.F, faces, dirs);
-  ASSERT_TRUE(r) << r.error().message;
-  for (Eigen::Index f = 0; f < grid.F.rows(); ++f) EXPECT_LT((r->directions.row(f).transpose() - d).norm(), 1e-9) << f;
+  for (const double continuation : {0.0, 5.0}) {
+    DirectionFieldOptions options;
+    options.continuationLength = continuation;
+    auto r = directionField(V, grid.F, faces, dirs, options);
+    ASSERT_TRUE(r) << r.error().message;
+    for (Eigen::Index f = 0; f < grid.F.rows(); ++f) EXPECT_LT((r->directions.row(f).transpose() - d).norm(), 1e-9) << f;
+  }
 }
 
 TEST(DirectionField, RotatesConsistentlyAcrossABentStrip) {
@@ -53,6 +59,57 @@ TEST(DirectionField, RotatesConsistentlyAcrossABentStrip) {
     EXPECT_LT(worst, 1e-3) << "symmetry " << symmetry << ", ordering " << int(ordering);  // faces' own tangent vs the centroid's: O(h/R)²
     EXPECT_LT(r->report.residual, 1e-10);
   }
+}
+
+TEST(DirectionField, AContinuationLengthKeepsTheFieldTurningBeyondItsConstraints) {
+  // A plane 60 × 12 whose field turns by 0.02 rad per unit of x, given on its first 6 columns:
+  // the harmonic field levels off beyond them; with ℓ = 10 it carries the turn on for about ℓ.
+  const int n = 60, m = 12;
+  const mesh::TriangleMesh grid = test::planarGrid(n, m, 1.0, 0.0);
+  const auto centreX = [&](Eigen::Index f) {
+    double x = 0;
+    for (int k = 0; k < 3; ++k) x += grid.V(grid.F(f, k), 0) / 3;
+    return x;
+  };
+  const auto angle = [](double x) { return 0.02 * x; };
+  std::vector<int> faces;
+  for (Eigen::Index f = 0; f < grid.F.rows(); ++f) {
+    if (centreX(f) < 6) faces.push_back(int(f));
+  }
+  Eigen::MatrixX3d dirs(Eigen::Index(faces.size()), 3);
+  for (std::size_t i = 0; i < faces.size(); ++i) {
+    const double a = angle(centreX(faces[i]));
+    dirs.row(Eigen::Index(i)) << std::cos(a), std::sin(a), 0;
+  }
+  std::vector<double> worst;
+  for (const double continuation : {0.0, 10.0}) {
+    DirectionFieldOptions options;
+    options.continuationLength = continuation;
+    auto r = directionField(grid.V, grid.F, faces, dirs, options);
+    ASSERT_TRUE(r) << r.error().message;
+    EXPECT_LT(r->report.residual, 1e-9);
+    double w = 0;
+    for (Eigen::Index f = 0; f < grid.F.rows(); ++f) {
+      const double x = centreX(f);
+      if (x < 6 || x > 16) continue;  // ℓ beyond the given columns
+      w = std::max(w, std::abs(std::atan2(r->directions(f, 1), r->directions(f, 0)) - angle(x)));
+    }
+    std::cout << "continuation " << continuation << ": worst angle error " << w << " rad\n";
+    worst.push_back(w);
+  }
+  // Harmonic: the field stays at the last given angle, 0.12, against 0.32 at x = 16 (0.2 off).
+  // With ℓ the turn's rate decays over about ℓ, so within ℓ less than half of that is left
+  // (0.09: a tension spline's 0.02·(10 − ℓ(1 − 1/e)) ≈ 0.07 plus the boundary's pull).
+  EXPECT_GT(worst[0], 0.15);
+  EXPECT_LT(worst[1], 0.5 * worst[0]);
+}
+
+TEST(DirectionField, ContinuationLengthIsChecked) {
+  DirectionFieldOptions options;
+  options.continuationLength = -1;
+  EXPECT_FALSE(options.Check());
+  options.continuationLength = std::numeric_limits<double>::infinity();
+  EXPECT_FALSE(options.Check());
 }
 
 TEST(DirectionField, CrossFieldTreatsQuarterTurnsAsTheSameDirection) {

@@ -15,6 +15,9 @@ namespace recto::param {
 
 Status DirectionFieldOptions::Check() const {
   if (symmetry < 1 || symmetry > 6) return Error{ErrorCode::BadInput, "direction field symmetry must be 1..6"};
+  if (!(continuationLength >= 0) || !std::isfinite(continuationLength)) {
+    return Error{ErrorCode::BadInput, "direction field continuation length must be finite and not negative"};
+  }
   return {};
 }
 
@@ -39,6 +42,7 @@ struct DirectionFieldSolver::Impl {
   // couplings move to the right-hand side), so the pattern — and its symbolic analysis — does
   // not depend on which faces are constrained.
   detail::SpMatC A;  // lower triangle
+  detail::SpMatC K;  // continuationLength > 0: the whole system L + ℓ² L M⁻¹ L, A's pattern on and below its diagonal
   detail::ComplexSparseCholesky chol;
   bool meshReady = false, factorReady = false;
   std::vector<int> constrained;
@@ -102,8 +106,33 @@ Status DirectionFieldSolver::setMesh(const Eigen::MatrixX3d& V, const Eigen::Mat
     pattern.emplace_back(std::max(f, g), std::min(f, g), Complex(0, 0));
   }
   for (int f = 0; f < nf; ++f) pattern.emplace_back(f, f, Complex(0, 0));
-  m.A.resize(nf, nf);
-  m.A.setFromTriplets(pattern.begin(), pattern.end());
+  if (m.options.continuationLength > 0) {
+    // L (Hermitian: L(f,f) = Σ w, L(g,f) = −w r, L(f,g) = −w r̄), then K = L + ℓ² L M⁻¹ L.
+    std::vector<Eigen::Triplet<Complex, int>> l;
+    l.reserve(4 * m.edges.size());
+    for (const auto& e : m.edges) {
+      l.emplace_back(e.f, e.f, e.w);
+      l.emplace_back(e.g, e.g, e.w);
+      l.emplace_back(e.g, e.f, -e.w * e.r);
+      l.emplace_back(e.f, e.g, -e.w * std::conj(e.r));
+    }
+    for (int f = 0; f < nf; ++f) l.emplace_back(f, f, Complex(0, 0));  // an isolated face keeps its row
+    detail::SpMatC L(nf, nf);
+    L.setFromTriplets(l.begin(), l.end());
+    const double l2 = m.options.continuationLength * m.options.continuationLength;
+    Eigen::VectorXcd scaledInverseArea(nf);
+    for (int f = 0; f < nf; ++f) scaledInverseArea(f) = l2 / m.frames.area(f);
+    const detail::SpMatC product = L * scaledInverseArea.asDiagonal() * L + L;
+    // Hermitian to the last bit (the product's rounding is not), and sorted columns for the
+    // lookups below: CHOLMOD reads only one triangle and refuses a complex diagonal.
+    m.K = detail::SpMatC(0.5 * (product + detail::SpMatC(product.adjoint())));
+    for (int f = 0; f < nf; ++f) m.K.coeffRef(f, f) = m.K.coeff(f, f).real();
+    m.K.makeCompressed();
+    m.A = m.K.triangularView<Eigen::Lower>();
+  } else {
+    m.A.resize(nf, nf);
+    m.A.setFromTriplets(pattern.begin(), pattern.end());
+  }
   m.A.makeCompressed();
   const auto entry = [&](int row, int col) {
     const int* begin = m.A.innerIndexPtr() + m.A.outerIndexPtr()[col];
@@ -135,18 +164,40 @@ Status DirectionFieldSolver::setConstrainedFaces(const std::vector<int>& constra
   Complex* values = m.A.valuePtr();
   std::fill(values, values + m.A.nonZeros(), Complex(0, 0));
   m.couplings.clear();
-  for (const auto& e : m.edges) {
-    const bool freeF = m.slot[std::size_t(e.f)] < 0, freeG = m.slot[std::size_t(e.g)] < 0;
-    // H(f,f) += w, H(g,g) += w, H(g,f) = −w r, H(f,g) = −w r̄.
-    if (freeF) values[m.diagonal[std::size_t(e.f)]] += e.w;
-    if (freeG) values[m.diagonal[std::size_t(e.g)]] += e.w;
-    const Complex gf = -e.w * e.r;
-    if (freeF && freeG) {
-      values[e.offDiag] = e.g > e.f ? gf : std::conj(gf);
-    } else if (freeG) {
-      m.couplings.push_back({e.g, m.slot[std::size_t(e.f)], gf});
-    } else if (freeF) {
-      m.couplings.push_back({e.f, m.slot[std::size_t(e.g)], std::conj(gf)});
+  if (m.options.continuationLength > 0) {
+    // K's entries on and below the diagonal are A's, column by column in the same order.
+    for (int j = 0; j < nf; ++j) {
+      int k = m.A.outerIndexPtr()[j];
+      for (detail::SpMatC::InnerIterator it(m.K, j); it; ++it) {
+        const int i = int(it.row());
+        if (i < j) continue;
+        const bool freeI = m.slot[std::size_t(i)] < 0, freeJ = m.slot[std::size_t(j)] < 0;
+        Complex v(0, 0);
+        if (freeI && freeJ) {
+          v = it.value();
+        } else if (freeI) {
+          m.couplings.push_back({i, m.slot[std::size_t(j)], it.value()});
+        } else if (freeJ) {
+          m.couplings.push_back({j, m.slot[std::size_t(i)], std::conj(it.value())});
+        }
+        values[k++] = v;
+      }
+      RECTO_CHECK(k == m.A.outerIndexPtr()[j + 1], "direction field: K and A disagree on column " + std::to_string(j));
+    }
+  } else {
+    for (const auto& e : m.edges) {
+      const bool freeF = m.slot[std::size_t(e.f)] < 0, freeG = m.slot[std::size_t(e.g)] < 0;
+      // H(f,f) += w, H(g,g) += w, H(g,f) = −w r, H(f,g) = −w r̄.
+      if (freeF) values[m.diagonal[std::size_t(e.f)]] += e.w;
+      if (freeG) values[m.diagonal[std::size_t(e.g)]] += e.w;
+      const Complex gf = -e.w * e.r;
+      if (freeF && freeG) {
+        values[e.offDiag] = e.g > e.f ? gf : std::conj(gf);
+      } else if (freeG) {
+        m.couplings.push_back({e.g, m.slot[std::size_t(e.f)], gf});
+      } else if (freeF) {
+        m.couplings.push_back({e.f, m.slot[std::size_t(e.g)], std::conj(gf)});
+      }
     }
   }
   for (int f : constrainedFaces) values[m.diagonal[std::size_t(f)]] = 1.0;

@@ -33,6 +33,9 @@ bool validPoint(const SurfacePoint& p, Eigen::Index faces) { return p.face >= 0 
 
 Status JacobianFieldOptions::Check() const {
   if (!(lambda >= 0) || !std::isfinite(lambda)) return Error{ErrorCode::BadInput, "lambda must be a finite number ≥ 0"};
+  if (!(directionContinuationMm >= 0) || !std::isfinite(directionContinuationMm)) {
+    return Error{ErrorCode::BadInput, "the text direction's continuation length must be a finite number ≥ 0"};
+  }
   return {};
 }
 
@@ -65,7 +68,7 @@ struct JacobianFieldSolver::Impl {
   Eigen::VectorXd weights;
   // Every edit of a line or vertical refactorizes γ's system: nested dissection's costlier
   // analysis, paid once per mesh, makes each refactorization cheaper.
-  param::DirectionFieldSolver directions{{.symmetry = 1, .ordering = param::FactorOrdering::NestedDissection}};
+  param::DirectionFieldSolver directions;
   std::vector<int> directionFaces;  // the analysed constrained-face set
   bool directionsReady = false;
   int directionAnalyses = 0;
@@ -152,6 +155,9 @@ struct JacobianFieldSolver::Impl {
 
 JacobianFieldSolver::JacobianFieldSolver(JacobianFieldOptions options) : impl_(std::make_unique<Impl>()) {
   impl_->options = options;
+  impl_->directions = param::DirectionFieldSolver({.symmetry = 1,
+                                                   .ordering = param::FactorOrdering::NestedDissection,
+                                                   .continuationLength = options.directionContinuationMm});
 }
 JacobianFieldSolver::~JacobianFieldSolver() = default;
 JacobianFieldSolver::JacobianFieldSolver(JacobianFieldSolver&&) noexcept = default;

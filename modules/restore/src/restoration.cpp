@@ -31,6 +31,12 @@ double median(std::vector<double> v) {
 
 }  // namespace
 
+RestoreOptions RestoreOptions::forEditing() {
+  RestoreOptions o;
+  o.field.directionContinuationMm = 0.0;
+  return o;
+}
+
 Status RestoreOptions::Check() const {
   if (auto s = field.Check(); !s) return s;
   return injective.Check();

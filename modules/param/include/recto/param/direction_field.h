@@ -23,6 +23,13 @@ struct DirectionFieldOptions {
   int symmetry = 1;
   /// NestedDissection for a solver whose constrained faces change often (an editor).
   FactorOrdering ordering = FactorOrdering::MinimumDegree;
+  /// ℓ in the smoothness energy Σ_e w_e |z_g − r_e z_f|² + ℓ² ‖M⁻¹ᐟ² L z‖² (L: the first
+  /// term's connection Laplacian, M: the face areas), in V's units. 0 (default): the first
+  /// term alone, the smoothest field of Knöppel et al., which levels off away from its
+  /// constraints. ℓ > 0 also penalises the field's change of turning (a tension spline), so
+  /// over about ℓ beyond its constraints it keeps turning as it turned at them; faces two rings
+  /// apart then couple (a denser system).
+  double continuationLength = 0.0;
   [[nodiscard]] Status Check() const;
 };
 

@@ -44,6 +44,13 @@ namespace recto::restore {
 /// Options of JacobianFieldSolver.
 struct JacobianFieldOptions {
   double lambda = 4.0;  ///< exponent of the harmonic weights ((n_i·n_j + 1)/2)^λ
+  /// How far beyond the lines and verticals γ keeps turning as it turned at them, mm
+  /// (DirectionFieldOptions::continuationLength; default 15, about two line pitches). The
+  /// margins have no text: a γ that levels off there (0, the harmonic field) leaves their
+  /// horizontals bent by the damage the text block's edge shows. Measured on four synthetic
+  /// folios (bench/restore/README.md): 15 mm took --auto from 1.28–1.55 % to 1.11–1.32 % of the
+  /// page width.
+  double directionContinuationMm = 15.0;
   [[nodiscard]] Status Check() const;
 };
 

@@ -38,6 +38,12 @@ struct RestoreOptions {
   /// Barrier and Newton settings of the inversion; nested dissection, as the restorer is
   /// re-solved on every edit.
   param::InjectiveOptions injective{.ordering = param::FactorOrdering::NestedDissection};
+  /// An editor's options: γ harmonic (field.directionContinuationMm = 0), whose face system
+  /// refactorizes about seven times faster than the carried-on one (50k triangles: 60–85 ms
+  /// against 600 ms per added line, bench/restore), at the margins' accuracy of before
+  /// (bench_restore_eval: 1.28–1.55 % of the page width against 1.11–1.32 %). A final solve
+  /// with the defaults gives the batch result.
+  static RestoreOptions forEditing();
   [[nodiscard]] Status Check() const;
 };
 
