@@ -31,6 +31,12 @@ Result<reconstruct::ReconstructionOptions> reconstructionOptions(const Args& arg
     options.sfm.colmapExecutable = *colmap;
     options.surface.colmapExecutable = *colmap;
   }
+  auto pitch = args.positive("checker-pitch", options.checker.grid.pitchMm);
+  if (!pitch) return pitch.error();
+  options.checker.grid.pitchMm = *pitch;
+  auto patch = args.positive("checker-patch", options.checker.grid.patchMm);
+  if (!patch) return patch.error();
+  options.checker.grid.patchMm = *patch;
   options.requireScale = !args.flag("allow-unscaled");
   options.sfm.keepExifFocalLength = args.flag("keep-exif-focal");
   options.sfm.rescueUnregistered = !args.flag("no-rescue");
@@ -107,6 +113,8 @@ std::vector<Command> reconstructCommands() {
         {"matcher", true, "M: auto, exhaustive or sequential (default auto)"},
         {"max-dpi", true, "D: highest texture resolution (default 600)"},
         {"colmap", true, "PATH: the colmap program (default: colmap in PATH)"},
+        {"checker-pitch", true, "MM: centre-to-centre distance of the colour checker's patches (default 18)"},
+        {"checker-patch", true, "MM: side of one patch of the colour checker (default 16)"},
         {"allow-unscaled", false, "go on in model units when no colour checker is found"},
         {"keep-exif-focal", false, "keep the EXIF focal lengths instead of refining them (default: refined)"},
         {"no-rescue", false, "leave out the photographs COLMAP's mapper cannot register (default: affine-feature rescue)"}},

@@ -53,6 +53,8 @@ TEST(Cli, BadInvocationsExitTwoWithOneLine) {
       {"folio", "list"},                                             // no --book
       {"folio", "add", "--book", (dir / "x").string(), "--colour", "red", "A1"},
       {"import", "--book", (dir / "x").string(), "--side"},          // option without value
+      {"reconstruct", "--images", dir.path().string(), "--out", (dir / "run").string(), "--checker-pitch", "18",
+       "--checker-patch", "20"},                                     // patches larger than their pitch
   };
   for (const auto& args : bad) {
     auto r = test::runProcess(test::rectoCli(), args);

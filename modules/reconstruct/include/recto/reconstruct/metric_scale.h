@@ -1,6 +1,7 @@
 #pragma once
 /// Metric scale of a reconstruction: the 24-patch colour checker found in the photographs
-/// (OpenCV's mcc detector), its corners triangulated with the registered cameras and compared
+/// (OpenCV's mcc detector), its corners aligned to its patch grid (checker_corners.h),
+/// triangulated with the registered cameras and compared
 /// with the card's known size; or two points a known distance apart, given by the user. Then the
 /// similarity that takes the model, its cameras and its points into millimetres with the table
 /// at z = 0.
