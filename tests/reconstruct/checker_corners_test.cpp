@@ -9,6 +9,7 @@
 
 #include <cmath>
 
+#include "plane_scene.h"
 #include "test_support.h"
 
 namespace recto::reconstruct {
@@ -17,23 +18,14 @@ namespace fs = std::filesystem;
 
 constexpr int kColumns = 6, kRows = 4;
 
-// A camera 420 mm from the card's centre, 25° off its normal, looking at it.
+// A camera 420 mm from the card's centre, 25° off its normal, looking at it through a lens with
+// radial distortion k1 and its principal point off the image centre.
 Camera obliqueCamera(double k1) {
-  Camera c;
-  c.intrinsics.model = CameraModel::Radial;
-  c.intrinsics.width = 800;
-  c.intrinsics.height = 600;
-  c.intrinsics.params = {900, 410, 290, k1, 0.0};
   const double a = 25.0 * 3.14159265358979 / 180.0;
-  const Eigen::Vector3d centre(40, -420 * std::sin(a), 420 * std::cos(a));
-  const Eigen::Vector3d z = (Eigen::Vector3d(10, 5, 0) - centre).normalized();
-  const Eigen::Vector3d x = (Eigen::Vector3d::UnitX() - z.x() * z).normalized();  // columns run along x
-  Eigen::Matrix3d R;
-  R.row(0) = x.transpose();
-  R.row(1) = z.cross(x).transpose();
-  R.row(2) = z.transpose();
-  c.rotation = Eigen::Quaterniond(R);
-  c.translation = -R * centre;
+  Camera c = test::lookAt(Eigen::Vector3d(40, -420 * std::sin(a), 420 * std::cos(a)), Eigen::Vector3d(10, 5, 0), 900,
+                          800, 600);
+  c.intrinsics.model = CameraModel::Radial;
+  c.intrinsics.params = {900, 410, 290, k1, 0.0};
   return c;
 }
 
