@@ -33,16 +33,15 @@ struct DirectionFieldSolver::Impl {
   struct Edge {
     int f, g;
     double w;
-    Complex r;     // z_g = r z_f carries a vector of f's frame to g's keeping its angle with the edge
-    int offDiag;   // index of the (max, min) entry in A's values
+    Complex r;  // z_g = r z_f carries a vector of f's frame to g's keeping its angle with the edge
   };
   std::vector<Edge> edges;
   std::vector<int> diagonal;  // index of (f, f) in A's values
   // Every face is an unknown; a constrained face's row and column become the identity (its
   // couplings move to the right-hand side), so the pattern — and its symbolic analysis — does
   // not depend on which faces are constrained.
-  detail::SpMatC A;  // lower triangle
-  detail::SpMatC K;  // continuationLength > 0: the whole system L + ℓ² L M⁻¹ L, A's pattern on and below its diagonal
+  detail::SpMatC K;  // the constraint-free system, whole: L, or L + ℓ² L M⁻¹ L with continuationLength ℓ
+  detail::SpMatC A;  // K's lower triangle with the constrained faces' rows and columns made the identity
   detail::ComplexSparseCholesky chol;
   bool meshReady = false, factorReady = false;
   std::vector<int> constrained;
@@ -88,8 +87,6 @@ Status DirectionFieldSolver::setMesh(const Eigen::MatrixX3d& V, const Eigen::Mat
   const int n = m.options.symmetry;
   m.edges.clear();
   m.edges.reserve(info.edgeV0.size());
-  std::vector<Eigen::Triplet<Complex, int>> pattern;
-  pattern.reserve(info.edgeV0.size() + std::size_t(nf));
   for (std::size_t e = 0; e < info.edgeV0.size(); ++e) {
     const int f = info.edgeF0[e], g = info.edgeF1[e];
     if (g < 0) continue;
@@ -102,23 +99,22 @@ Status DirectionFieldSolver::setMesh(const Eigen::MatrixX3d& V, const Eigen::Mat
     Complex r = step;
     for (int k = 1; k < n; ++k) r *= step;  // integer power: std::pow goes through exp and log
     const double w = edge.squaredNorm() / (m.frames.area(f) + m.frames.area(g));
-    m.edges.push_back({f, g, w, r, -1});
-    pattern.emplace_back(std::max(f, g), std::min(f, g), Complex(0, 0));
+    m.edges.push_back({f, g, w, r});
   }
-  for (int f = 0; f < nf; ++f) pattern.emplace_back(f, f, Complex(0, 0));
+  // L (Hermitian: L(f,f) = Σ w, L(g,f) = −w r, L(f,g) = −w r̄), the first term's Hessian.
+  std::vector<Eigen::Triplet<Complex, int>> l;
+  l.reserve(4 * m.edges.size() + std::size_t(nf));
+  for (const auto& e : m.edges) {
+    l.emplace_back(e.f, e.f, e.w);
+    l.emplace_back(e.g, e.g, e.w);
+    l.emplace_back(e.g, e.f, -e.w * e.r);
+    l.emplace_back(e.f, e.g, -e.w * std::conj(e.r));
+  }
+  for (int f = 0; f < nf; ++f) l.emplace_back(f, f, Complex(0, 0));  // an isolated face keeps its row
+  m.K.resize(nf, nf);
+  m.K.setFromTriplets(l.begin(), l.end());
   if (m.options.continuationLength > 0) {
-    // L (Hermitian: L(f,f) = Σ w, L(g,f) = −w r, L(f,g) = −w r̄), then K = L + ℓ² L M⁻¹ L.
-    std::vector<Eigen::Triplet<Complex, int>> l;
-    l.reserve(4 * m.edges.size());
-    for (const auto& e : m.edges) {
-      l.emplace_back(e.f, e.f, e.w);
-      l.emplace_back(e.g, e.g, e.w);
-      l.emplace_back(e.g, e.f, -e.w * e.r);
-      l.emplace_back(e.f, e.g, -e.w * std::conj(e.r));
-    }
-    for (int f = 0; f < nf; ++f) l.emplace_back(f, f, Complex(0, 0));  // an isolated face keeps its row
-    detail::SpMatC L(nf, nf);
-    L.setFromTriplets(l.begin(), l.end());
+    const detail::SpMatC& L = m.K;
     const double l2 = m.options.continuationLength * m.options.continuationLength;
     Eigen::VectorXcd scaledInverseArea(nf);
     for (int f = 0; f < nf; ++f) scaledInverseArea(f) = l2 / m.frames.area(f);
@@ -127,19 +123,15 @@ Status DirectionFieldSolver::setMesh(const Eigen::MatrixX3d& V, const Eigen::Mat
     // lookups below: CHOLMOD reads only one triangle and refuses a complex diagonal.
     m.K = detail::SpMatC(0.5 * (product + detail::SpMatC(product.adjoint())));
     for (int f = 0; f < nf; ++f) m.K.coeffRef(f, f) = m.K.coeff(f, f).real();
-    m.K.makeCompressed();
-    m.A = m.K.triangularView<Eigen::Lower>();
-  } else {
-    m.A.resize(nf, nf);
-    m.A.setFromTriplets(pattern.begin(), pattern.end());
   }
+  m.K.makeCompressed();
+  m.A = m.K.triangularView<Eigen::Lower>();
   m.A.makeCompressed();
   const auto entry = [&](int row, int col) {
     const int* begin = m.A.innerIndexPtr() + m.A.outerIndexPtr()[col];
     const int* end = m.A.innerIndexPtr() + m.A.outerIndexPtr()[col + 1];
     return int(std::lower_bound(begin, end, row) - m.A.innerIndexPtr());
   };
-  for (auto& e : m.edges) e.offDiag = entry(std::max(e.f, e.g), std::min(e.f, e.g));
   m.diagonal.resize(std::size_t(nf));
   for (int f = 0; f < nf; ++f) m.diagonal[std::size_t(f)] = entry(f, f);
   m.chol.analyze(m.A);
@@ -162,43 +154,26 @@ Status DirectionFieldSolver::setConstrainedFaces(const std::vector<int>& constra
   }
   m.constrained = constrainedFaces;
   Complex* values = m.A.valuePtr();
-  std::fill(values, values + m.A.nonZeros(), Complex(0, 0));
   m.couplings.clear();
-  if (m.options.continuationLength > 0) {
-    // K's entries on and below the diagonal are A's, column by column in the same order.
-    for (int j = 0; j < nf; ++j) {
-      int k = m.A.outerIndexPtr()[j];
-      for (detail::SpMatC::InnerIterator it(m.K, j); it; ++it) {
-        const int i = int(it.row());
-        if (i < j) continue;
-        const bool freeI = m.slot[std::size_t(i)] < 0, freeJ = m.slot[std::size_t(j)] < 0;
-        Complex v(0, 0);
-        if (freeI && freeJ) {
-          v = it.value();
-        } else if (freeI) {
-          m.couplings.push_back({i, m.slot[std::size_t(j)], it.value()});
-        } else if (freeJ) {
-          m.couplings.push_back({j, m.slot[std::size_t(i)], std::conj(it.value())});
-        }
-        values[k++] = v;
+  // K's entries on and below the diagonal are A's, column by column in the same order (every
+  // value of A is written).
+  for (int j = 0; j < nf; ++j) {
+    int k = m.A.outerIndexPtr()[j];
+    for (detail::SpMatC::InnerIterator it(m.K, j); it; ++it) {
+      const int i = int(it.row());
+      if (i < j) continue;
+      const bool freeI = m.slot[std::size_t(i)] < 0, freeJ = m.slot[std::size_t(j)] < 0;
+      Complex v(0, 0);
+      if (freeI && freeJ) {
+        v = it.value();
+      } else if (freeI) {
+        m.couplings.push_back({i, m.slot[std::size_t(j)], it.value()});
+      } else if (freeJ) {
+        m.couplings.push_back({j, m.slot[std::size_t(i)], std::conj(it.value())});
       }
-      RECTO_CHECK(k == m.A.outerIndexPtr()[j + 1], "direction field: K and A disagree on column " + std::to_string(j));
+      values[k++] = v;
     }
-  } else {
-    for (const auto& e : m.edges) {
-      const bool freeF = m.slot[std::size_t(e.f)] < 0, freeG = m.slot[std::size_t(e.g)] < 0;
-      // H(f,f) += w, H(g,g) += w, H(g,f) = −w r, H(f,g) = −w r̄.
-      if (freeF) values[m.diagonal[std::size_t(e.f)]] += e.w;
-      if (freeG) values[m.diagonal[std::size_t(e.g)]] += e.w;
-      const Complex gf = -e.w * e.r;
-      if (freeF && freeG) {
-        values[e.offDiag] = e.g > e.f ? gf : std::conj(gf);
-      } else if (freeG) {
-        m.couplings.push_back({e.g, m.slot[std::size_t(e.f)], gf});
-      } else if (freeF) {
-        m.couplings.push_back({e.f, m.slot[std::size_t(e.g)], std::conj(gf)});
-      }
-    }
+    RECTO_CHECK(k == m.A.outerIndexPtr()[j + 1], "direction field: K and A disagree on column " + std::to_string(j));
   }
   for (int f : constrainedFaces) values[m.diagonal[std::size_t(f)]] = 1.0;
   if (auto s = m.chol.factorize(m.A); !s) {

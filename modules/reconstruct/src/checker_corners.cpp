@@ -92,7 +92,7 @@ struct GridRaster {
         const int i = patch.at<int>(r, c);
         if (inner.at<std::uint8_t>(r, c) != 0 && i >= 0) {
           sum[std::size_t(i)] += v, count[std::size_t(i)] += 1;
-        } else if (i < 0 && coverage.at<float>(r, c) == 0.0F) {
+        } else if (i < 0) {  // wholly in a gap: a pixel touching a patch has its index
           gapSum += v, gapCount += 1;
         }
       }
