@@ -1,8 +1,12 @@
 #include "sparse_cholesky.h"
 
 #include <algorithm>
+#include <cstdlib>
+#include <mutex>
 
 #include <Eigen/CholmodSupport>
+#include <SuiteSparse_config.h>
+#include <sys/mman.h>
 
 namespace recto::param::detail {
 
@@ -11,6 +15,29 @@ namespace recto::param::detail {
 // simplicial takes half the time, at 100k they tie, at 250k supernodal takes half (LSCM of a
 // 500k-triangle sheet: 5.1 → 3.8 s).
 constexpr Eigen::Index kSupernodalAbove = 100000;
+
+// CHOLMOD's large blocks in transparent huge pages. The factor of a 500k-triangle system is
+// ~160 MB of fresh memory per factorization; in 4 kB pages each first touch is a page fault,
+// and on this project's VMs the faults took a fifth of LSCM's time (bench_param, 500k: 3.3 →
+// 2.6 s with huge pages). Blocks from kHugeBlockBytes up are aligned to a huge page and marked
+// MADV_HUGEPAGE (Linux's default THP mode honours only marked memory); free() releases them as
+// usual. Smaller blocks stay with malloc: they are reused from the heap (memory_tuning.h).
+constexpr std::size_t kHugePageBytes = std::size_t(2) << 20;
+constexpr std::size_t kHugeBlockBytes = std::size_t(8) << 20;
+
+void* allocateFactorMemory(std::size_t bytes) {
+  if (bytes < kHugeBlockBytes) return std::malloc(bytes);
+  void* p = nullptr;
+  if (posix_memalign(&p, kHugePageBytes, bytes) != 0) return nullptr;
+  // Advice only: where THP is off the block is an ordinary one.
+  (void)madvise(p, bytes / kHugePageBytes * kHugePageBytes, MADV_HUGEPAGE);
+  return p;
+}
+
+void useHugePagesForFactors() {
+  static std::once_flag once;
+  std::call_once(once, [] { SuiteSparse_config.malloc_func = allocateFactorMemory; });
+}
 
 // Eigen's CHOLMOD wrapper with the symbolic analysis for a given order (cholmod_analyze_p).
 template <typename Matrix>
@@ -46,6 +73,7 @@ template <typename Scalar>
 struct BasicSparseCholesky<Scalar>::Impl {
   Cholmod<Matrix> chol;
   explicit Impl(FactorOrdering ordering) {
+    useHugePagesForFactors();
     // Failures come back as Status; CHOLMOD must not print to the user's terminal.
     chol.cholmod().print = 0;
     chol.cholmod().error_handler = nullptr;
