@@ -189,6 +189,21 @@ int main(int argc, char** argv) {
     for (std::size_t i = 0; i < cf.size(); ++i) dirs.row(Eigen::Index(i)) << 1, 0.1, 0;
     row("direction field", faces,
         timeIt(std::max(runs, 5), [&] { return bool(param::directionField(m.V, m.F, cf, dirs)); }), 0, "<= 0.050");
+    // An edit: one constrained face moves to its neighbour row, so the pattern and its
+    // analysis stay and only the numeric factorization and the solve run again (nested
+    // dissection, as a solver refactorized on every edit is built: factor_ordering.h).
+    param::DirectionFieldOptions editing;
+    editing.ordering = param::FactorOrdering::NestedDissection;
+    param::DirectionFieldSolver solver(editing);
+    if (!solver.analyze(m.V, m.F, cf)) return 1;
+    int edit = 0;
+    const double warm = timeIt(std::max(runs, 5), [&] {
+      std::vector<int> moved = cf;
+      moved[std::size_t(edit % int(cf.size()))] += 1 + edit % 2;  // alternate, so each run is a change
+      ++edit;
+      return solver.setConstrainedFaces(moved) && bool(solver.solve(dirs));
+    });
+    row("direction field, one constraint moved", faces, warm, 0, "(edit; refactor + solve)");
   }
   if (want("injective")) {
     // Restoration-like inversion: smooth anisotropic letter scales, 20 text lines of 25
