@@ -29,8 +29,10 @@ void* allocateFactorMemory(std::size_t bytes) {
   if (bytes < kHugeBlockBytes) return std::malloc(bytes);
   void* p = nullptr;
   if (posix_memalign(&p, kHugePageBytes, bytes) != 0) return nullptr;
+#ifdef MADV_HUGEPAGE
   // Advice only: where THP is off the block is an ordinary one.
   (void)madvise(p, bytes / kHugePageBytes * kHugePageBytes, MADV_HUGEPAGE);
+#endif
   return p;
 }
 
