@@ -30,12 +30,6 @@ struct DirectionFieldSolver::Impl {
   TriangleFrames frames;
   // The smoothness energy Σ_e w_e |z_g − r_e z_f|² over interior edges (f, g), one complex
   // unknown z = x + i y per face: a #F×#F Hermitian system with the face graph's fill.
-  struct Edge {
-    int f, g;
-    double w;
-    Complex r;  // z_g = r z_f carries a vector of f's frame to g's keeping its angle with the edge
-  };
-  std::vector<Edge> edges;
   std::vector<int> diagonal;  // index of (f, f) in A's values
   // Every face is an unknown; a constrained face's row and column become the identity (its
   // couplings move to the right-hand side), so the pattern — and its symbolic analysis — does
@@ -85,8 +79,10 @@ Status DirectionFieldSolver::setMesh(const Eigen::MatrixX3d& V, const Eigen::Mat
     }
   }
   const int n = m.options.symmetry;
-  m.edges.clear();
-  m.edges.reserve(info.edgeV0.size());
+  // L, the first term's Hessian (Hermitian: L(f,f) = Σ w, L(g,f) = −w r, L(f,g) = −w r̄),
+  // where z_g = r z_f carries a vector of f's frame to g's keeping its angle with the edge.
+  std::vector<Eigen::Triplet<Complex, int>> l;
+  l.reserve(4 * info.edgeV0.size() + std::size_t(nf));
   for (std::size_t e = 0; e < info.edgeV0.size(); ++e) {
     const int f = info.edgeF0[e], g = info.edgeF1[e];
     if (g < 0) continue;
@@ -99,16 +95,10 @@ Status DirectionFieldSolver::setMesh(const Eigen::MatrixX3d& V, const Eigen::Mat
     Complex r = step;
     for (int k = 1; k < n; ++k) r *= step;  // integer power: std::pow goes through exp and log
     const double w = edge.squaredNorm() / (m.frames.area(f) + m.frames.area(g));
-    m.edges.push_back({f, g, w, r});
-  }
-  // L (Hermitian: L(f,f) = Σ w, L(g,f) = −w r, L(f,g) = −w r̄), the first term's Hessian.
-  std::vector<Eigen::Triplet<Complex, int>> l;
-  l.reserve(4 * m.edges.size() + std::size_t(nf));
-  for (const auto& e : m.edges) {
-    l.emplace_back(e.f, e.f, e.w);
-    l.emplace_back(e.g, e.g, e.w);
-    l.emplace_back(e.g, e.f, -e.w * e.r);
-    l.emplace_back(e.f, e.g, -e.w * std::conj(e.r));
+    l.emplace_back(f, f, w);
+    l.emplace_back(g, g, w);
+    l.emplace_back(g, f, -w * r);
+    l.emplace_back(f, g, -w * std::conj(r));
   }
   for (int f = 0; f < nf; ++f) l.emplace_back(f, f, Complex(0, 0));  // an isolated face keeps its row
   m.K.resize(nf, nf);
