@@ -135,29 +135,11 @@ struct Renderer::Impl {
   }
 
   Vector3d versoAlbedo(const Vector2d& flat) const {
-    // The back carries the same scorch and stains (they go through the skin), but no writing:
-    // the recto blurred past its letters. It has a grain of its own, as every parchment does
-    // (fibres and the follicles of the other face of the skin, fainter than the recto's);
-    // without one, a flap turned over showed the cameras a surface no stereo can match.
+    // The back carries the same scorch and stains (they go through the skin), but no writing.
     const double texels = page.pixelsPerMm() * 6.0;
     Vector3d a = pageAlbedo(flat, texels) * 1.06;
-    const std::uint64_t s = detail::hashWords(seed, 0xBAC);
-    const double x = flat.x(), y = flat.y();
-    double grain = 0.06 * detail::fbm(s, x, y, 40, 2);
-    const double ca = 0.94, sa = 0.34;  // the fibres' direction on the page (about 20°)
-    grain += 0.04 * detail::valueNoise(s + 1, (ca * x + sa * y) / 2.5, (-sa * x + ca * y) / 0.35);
-    grain += 0.025 * detail::valueNoise(s + 2, x / 0.15, y / 0.15);
-    // Follicles: at most one faint speck per 1.5 mm cell.
-    const double cell = 1.5;
-    const double gx = std::floor(x / cell), gy = std::floor(y / cell);
-    const std::uint64_t h = detail::hashWords(s + 3, std::uint64_t(std::int64_t(gx)), std::uint64_t(std::int64_t(gy)));
-    if ((h & 0xFF) < 80) {
-      const double px = (gx + 0.25 + 0.5 * detail::unitFromHash(detail::hashWords(h, 1))) * cell;
-      const double py = (gy + 0.25 + 0.5 * detail::unitFromHash(detail::hashWords(h, 2))) * cell;
-      const double r = 0.08 + 0.1 * detail::unitFromHash(detail::hashWords(h, 3));
-      grain -= 0.1 * std::exp(-((x - px) * (x - px) + (y - py) * (y - py)) / (r * r));
-    }
-    return a * (1 + grain);
+    const double n = detail::fbm(detail::hashWords(seed, 0xBAC), flat.x(), flat.y(), 40, 2);
+    return a * (1 + 0.06 * n);
   }
 
   void build() {
