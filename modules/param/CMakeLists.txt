@@ -16,7 +16,7 @@ if(NOT TARGET recto_cholmod)
 endif()
 
 recto_add_module(param
-  SOURCES src/sparse_cholesky.cpp src/constraint_elimination.cpp src/mesh_checks.cpp
+  SOURCES src/sparse_cholesky.cpp src/two_domain_cholesky.cpp src/constraint_elimination.cpp src/mesh_checks.cpp
           src/triangle_frames.cpp src/patch.cpp src/lscm.cpp src/arap.cpp src/harmonic.cpp
           src/direction_field.cpp src/flat_system.cpp src/poisson.cpp src/injective.cpp src/distortion.cpp
   PUBLIC_DEPS recto::mesh Eigen3::Eigen

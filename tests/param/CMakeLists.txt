@@ -5,3 +5,6 @@ recto_add_test(param_poisson_test SOURCES poisson_test.cpp DEPS recto::param LAB
 recto_add_test(param_injective_test SOURCES injective_test.cpp DEPS recto::param LABELS param)
 recto_add_test(param_distortion_test SOURCES distortion_test.cpp DEPS recto::param LABELS param)
 recto_add_test(param_flatten_cli_test SOURCES flatten_cli_test.cpp DEPS recto::param nlohmann_json::nlohmann_json LABELS param)
+# A private class of recto_param (src/two_domain_cholesky.h), tested on its own.
+recto_add_test(param_two_domain_cholesky_test SOURCES two_domain_cholesky_test.cpp DEPS recto::param LABELS param)
+target_include_directories(param_two_domain_cholesky_test PRIVATE ${PROJECT_SOURCE_DIR}/modules/param/src)

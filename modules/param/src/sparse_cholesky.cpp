@@ -4,9 +4,11 @@
 #include <cstdlib>
 #include <mutex>
 
-#include <Eigen/CholmodSupport>
 #include <SuiteSparse_config.h>
 #include <sys/mman.h>
+
+#include "cholmod_decomposition.h"
+#include "two_domain_cholesky.h"
 
 namespace recto::param::detail {
 
@@ -15,6 +17,10 @@ namespace recto::param::detail {
 // simplicial takes half the time, at 100k they tie, at 250k supernodal takes half (LSCM of a
 // 500k-triangle sheet: 5.1 → 3.8 s).
 constexpr Eigen::Index kSupernodalAbove = 100000;
+
+// From this many unknowns a system is split in two domains factorized side by side
+// (two_domain_cholesky.h); below it the threads and the dense separator do not pay.
+constexpr Eigen::Index kSplitFrom = 12000;
 
 // CHOLMOD's large blocks in transparent huge pages. The factor of a 500k-triangle system is
 // ~160 MB of fresh memory per factorization; in 4 kB pages each first touch is a page fault,
@@ -41,44 +47,13 @@ void useHugePagesForFactors() {
   std::call_once(once, [] { SuiteSparse_config.malloc_func = allocateFactorMemory; });
 }
 
-// Eigen's CHOLMOD wrapper with the symbolic analysis for a given order (cholmod_analyze_p).
-template <typename Matrix>
-class Cholmod : public Eigen::CholmodDecomposition<Matrix, Eigen::Lower> {
- public:
-  void analyzePatternInOrder(const Matrix& A, std::vector<int>& order) {
-    if (this->m_cholmodFactor != nullptr) {
-      cholmod_free_factor(&this->m_cholmodFactor, &this->cholmod());
-      this->m_cholmodFactor = nullptr;
-    }
-    cholmod_common& c = this->cholmod();
-    const int methods = c.nmethods, method = c.method[0].ordering;
-    c.nmethods = 1;
-    c.method[0].ordering = CHOLMOD_GIVEN;
-    cholmod_sparse view = Eigen::viewAsCholmod(A.template selfadjointView<Eigen::Lower>());
-    this->m_cholmodFactor = cholmod_analyze_p(&view, order.data(), nullptr, 0, &c);
-    c.nmethods = methods;
-    c.method[0].ordering = method;
-    this->m_isInitialized = true;
-    this->m_info = this->m_cholmodFactor != nullptr ? Eigen::Success : Eigen::InvalidInput;
-    this->m_analysisIsOk = this->m_cholmodFactor != nullptr;
-    this->m_factorizationIsOk = false;
-  }
-  [[nodiscard]] std::vector<int> order() const {
-    if (this->m_cholmodFactor == nullptr) return {};
-    const int* perm = static_cast<const int*>(this->m_cholmodFactor->Perm);
-    return std::vector<int>(perm, perm + this->m_cholmodFactor->n);
-  }
-  [[nodiscard]] double factorNonZeros() const { return const_cast<Cholmod*>(this)->cholmod().lnz; }
-};
-
 template <typename Scalar>
 struct BasicSparseCholesky<Scalar>::Impl {
-  Cholmod<Matrix> chol;
+  CholmodDecomposition<Matrix> chol;
+  // Set when the last analysis split the system in two domains (two_domain_cholesky.h).
+  std::unique_ptr<TwoDomainCholesky<Scalar>> split;
   explicit Impl(FactorOrdering ordering) {
     useHugePagesForFactors();
-    // Failures come back as Status; CHOLMOD must not print to the user's terminal.
-    chol.cholmod().print = 0;
-    chol.cholmod().error_handler = nullptr;
     // Meshes give 2D-like fill where, up to kSupernodalAbove unknowns, the simplicial
     // factorization avoids the BLAS calls (and the BLAS's thread pool) that dominate
     // supernodal factorizations of that size: the complex LSCM system of a 50k-triangle sheet
@@ -104,7 +79,10 @@ BasicSparseCholesky<Scalar>& BasicSparseCholesky<Scalar>::operator=(BasicSparseC
 
 template <typename Scalar>
 void BasicSparseCholesky<Scalar>::analyze(const Matrix& A) {
-  analyzeWith(A, [&] { impl_->chol.analyzePattern(A); });
+  analyzeWith(A, [&] {
+    if (A.rows() >= kSplitFrom) impl_->split = TwoDomainCholesky<Scalar>::analyze(A);
+    if (!impl_->split) impl_->chol.analyzePattern(A);
+  });
 }
 
 template <typename Scalar>
@@ -120,6 +98,7 @@ template <typename Scalar>
 template <typename Analysis>
 void BasicSparseCholesky<Scalar>::analyzeWith(const Matrix& A, Analysis&& analysis) {
   RECTO_CHECK(A.rows() == A.cols() && A.isCompressed(), "SparseCholesky needs a square compressed matrix");
+  impl_->split.reset();
   impl_->chol.setMode(A.rows() > kSupernodalAbove ? Eigen::CholmodSupernodalLLt : Eigen::CholmodSimplicialLLt);
   analysis();
   outer_.assign(A.outerIndexPtr(), A.outerIndexPtr() + A.outerSize() + 1);
@@ -130,12 +109,13 @@ void BasicSparseCholesky<Scalar>::analyzeWith(const Matrix& A, Analysis&& analys
 
 template <typename Scalar>
 std::vector<int> BasicSparseCholesky<Scalar>::ordering() const {
-  return analyzed_ ? impl_->chol.order() : std::vector<int>{};
+  if (!analyzed_) return {};
+  return impl_->split ? impl_->split->order() : impl_->chol.order();
 }
 
 template <typename Scalar>
 double BasicSparseCholesky<Scalar>::factorNonZeros() const {
-  return impl_->chol.factorNonZeros();
+  return impl_->split ? impl_->split->factorNonZeros() : impl_->chol.factorNonZeros();
 }
 
 template <typename Scalar>
@@ -151,6 +131,7 @@ bool BasicSparseCholesky<Scalar>::samePattern(const Matrix& A) const {
 template <typename Scalar>
 Status BasicSparseCholesky<Scalar>::factorize(const Matrix& A) {
   RECTO_CHECK(analyzed_, "SparseCholesky::factorize before analyze");
+  if (impl_->split) return impl_->split->factorize(A);
   impl_->chol.factorize(A);
   if (impl_->chol.info() != Eigen::Success) {
     return Error{ErrorCode::BadInput, "the linear system is singular or not positive definite"};
@@ -166,10 +147,12 @@ Status BasicSparseCholesky<Scalar>::compute(const Matrix& A) {
 
 template <typename Scalar>
 typename BasicSparseCholesky<Scalar>::Vector BasicSparseCholesky<Scalar>::solve(const Vector& b) const {
+  if (impl_->split) return impl_->split->solve(b);
   return impl_->chol.solve(b);
 }
 template <typename Scalar>
 typename BasicSparseCholesky<Scalar>::DenseMatrix BasicSparseCholesky<Scalar>::solve(const DenseMatrix& b) const {
+  if (impl_->split) return impl_->split->solve(b);
   return impl_->chol.solve(b);
 }
 

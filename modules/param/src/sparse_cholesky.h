@@ -2,7 +2,8 @@
 // SparseCholesky: CHOLMOD (through Eigen's CholmodSupport) with the analyse-once /
 // refactor-many split. Only the lower triangle of the matrix is read. Real symmetric systems
 // (SparseCholesky) and complex Hermitian ones (ComplexSparseCholesky: conformal maps and
-// direction fields, whose energies are |Σ c_k z_k|² in complex unknowns z = u + i v).
+// direction fields, whose energies are |Σ c_k z_k|² in complex unknowns z = u + i v). Large
+// systems are factorized as two domains side by side (two_domain_cholesky.h).
 #include <complex>
 #include <memory>
 #include <vector>
