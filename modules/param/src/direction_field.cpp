@@ -34,7 +34,7 @@ struct DirectionFieldSolver::Impl {
   // Every face is an unknown; a constrained face's row and column become the identity (its
   // couplings move to the right-hand side), so the pattern — and its symbolic analysis — does
   // not depend on which faces are constrained.
-  detail::SpMatC K;  // the constraint-free system, whole: L, or L + ℓ² L M⁻¹ L with continuationLength ℓ
+  detail::SpMatC K;  // the constraint-free system's lower triangle: L, or L + ℓ² L M⁻¹ L with continuationLength ℓ
   detail::SpMatC A;  // K's lower triangle with the constrained faces' rows and columns made the identity
   detail::ComplexSparseCholesky chol;
   bool meshReady = false, factorReady = false;
@@ -81,42 +81,67 @@ Status DirectionFieldSolver::setMesh(const Eigen::MatrixX3d& V, const Eigen::Mat
   const int n = m.options.symmetry;
   // L, the first term's Hessian (Hermitian: L(f,f) = Σ w, L(g,f) = −w r, L(f,g) = −w r̄),
   // where z_g = r z_f carries a vector of f's frame to g's keeping its angle with the edge.
-  std::vector<Eigen::Triplet<Complex, int>> l;
-  l.reserve(4 * info.edgeV0.size() + std::size_t(nf));
+  // Assembled straight into its lower triangle, column by column: a face has at most three
+  // neighbours, so each column is its diagonal and a few rows below it.
+  struct Coupling {
+    int row, col;
+    Complex value;
+  };
+  std::vector<Coupling> below;
+  below.reserve(info.edgeV0.size());
+  std::vector<double> diagonalSum(std::size_t(nf), 0.0);
   for (std::size_t e = 0; e < info.edgeV0.size(); ++e) {
     const int f = info.edgeF0[e], g = info.edgeF1[e];
     if (g < 0) continue;
     const Eigen::Vector3d edge = V.row(info.edgeV1[e]) - V.row(info.edgeV0[e]);
     Complex ef(edge.dot(m.frames.e1.row(f)), edge.dot(m.frames.e2.row(f)));
     Complex eg(edge.dot(m.frames.e1.row(g)), edge.dot(m.frames.e2.row(g)));
-    ef /= std::abs(ef);
-    eg /= std::abs(eg);
+    ef /= std::sqrt(std::norm(ef));  // std::abs goes through hypot, several times slower
+    eg /= std::sqrt(std::norm(eg));
     const Complex step = eg * std::conj(ef);
     Complex r = step;
     for (int k = 1; k < n; ++k) r *= step;  // integer power: std::pow goes through exp and log
     const double w = edge.squaredNorm() / (m.frames.area(f) + m.frames.area(g));
-    l.emplace_back(f, f, w);
-    l.emplace_back(g, g, w);
-    l.emplace_back(g, f, -w * r);
-    l.emplace_back(f, g, -w * std::conj(r));
+    diagonalSum[std::size_t(f)] += w;
+    diagonalSum[std::size_t(g)] += w;
+    below.push_back(g > f ? Coupling{g, f, -w * r} : Coupling{f, g, -w * std::conj(r)});
   }
-  for (int f = 0; f < nf; ++f) l.emplace_back(f, f, Complex(0, 0));  // an isolated face keeps its row
-  m.K.resize(nf, nf);
-  m.K.setFromTriplets(l.begin(), l.end());
+  std::sort(below.begin(), below.end(), [](const Coupling& a, const Coupling& b) {
+    return a.col != b.col ? a.col < b.col : a.row < b.row;
+  });
+  detail::SpMatC lower(nf, nf);
+  lower.resizeNonZeros(Eigen::Index(below.size()) + nf);
+  int k = 0;
+  std::size_t next = 0;
+  for (int f = 0; f < nf; ++f) {
+    lower.outerIndexPtr()[f] = k;
+    lower.innerIndexPtr()[k] = f;  // every face keeps its diagonal, an isolated one too
+    lower.valuePtr()[k++] = diagonalSum[std::size_t(f)];
+    for (; next < below.size() && below[next].col == f; ++next) {
+      if (lower.innerIndexPtr()[k - 1] == below[next].row) {  // two faces sharing two edges
+        lower.valuePtr()[k - 1] += below[next].value;
+        continue;
+      }
+      lower.innerIndexPtr()[k] = below[next].row;
+      lower.valuePtr()[k++] = below[next].value;
+    }
+  }
+  lower.outerIndexPtr()[nf] = k;
+  lower.resizeNonZeros(k);
+  m.K = std::move(lower);
   if (m.options.continuationLength > 0) {
-    const detail::SpMatC& L = m.K;
+    const detail::SpMatC L = m.K.selfadjointView<Eigen::Lower>();
     const double l2 = m.options.continuationLength * m.options.continuationLength;
     Eigen::VectorXcd scaledInverseArea(nf);
     for (int f = 0; f < nf; ++f) scaledInverseArea(f) = l2 / m.frames.area(f);
     const detail::SpMatC product = L * scaledInverseArea.asDiagonal() * L + L;
     // Hermitian to the last bit (the product's rounding is not), and sorted columns for the
     // lookups below: CHOLMOD reads only one triangle and refuses a complex diagonal.
-    m.K = detail::SpMatC(0.5 * (product + detail::SpMatC(product.adjoint())));
+    m.K = detail::SpMatC(0.5 * (product + detail::SpMatC(product.adjoint()))).triangularView<Eigen::Lower>();
     for (int f = 0; f < nf; ++f) m.K.coeffRef(f, f) = m.K.coeff(f, f).real();
   }
   m.K.makeCompressed();
-  m.A = m.K.triangularView<Eigen::Lower>();
-  m.A.makeCompressed();
+  m.A = m.K;
   const auto entry = [&](int row, int col) {
     const int* begin = m.A.innerIndexPtr() + m.A.outerIndexPtr()[col];
     const int* end = m.A.innerIndexPtr() + m.A.outerIndexPtr()[col + 1];
@@ -145,13 +170,11 @@ Status DirectionFieldSolver::setConstrainedFaces(const std::vector<int>& constra
   m.constrained = constrainedFaces;
   Complex* values = m.A.valuePtr();
   m.couplings.clear();
-  // K's entries on and below the diagonal are A's, column by column in the same order (every
-  // value of A is written).
+  // K and A share their pattern, column by column in the same order (every value of A is written).
   for (int j = 0; j < nf; ++j) {
     int k = m.A.outerIndexPtr()[j];
     for (detail::SpMatC::InnerIterator it(m.K, j); it; ++it) {
       const int i = int(it.row());
-      if (i < j) continue;
       const bool freeI = m.slot[std::size_t(i)] < 0, freeJ = m.slot[std::size_t(j)] < 0;
       Complex v(0, 0);
       if (freeI && freeJ) {
