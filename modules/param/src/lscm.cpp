@@ -1,5 +1,6 @@
 #include "recto/param/lscm.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <complex>
@@ -24,6 +25,41 @@ Status LscmOptions::Check() const {
 }
 
 namespace {
+
+// The lower triangle of the unknowns' graph over F, values zero: each column holds its
+// diagonal first, then the later unknowns that share a face with it, in order. Assembling into
+// it directly avoids the triplet list, which at 500k triangles is 72 MB of fresh memory per solve.
+detail::SpMatC lowerPatternOfFaces(const Eigen::MatrixX3i& F, const std::vector<int>& index, int unknowns) {
+  std::vector<int> offsets(std::size_t(unknowns) + 1, 0);
+  const auto forEachPair = [&](auto&& visit) {
+    for (Eigen::Index t = 0; t < F.rows(); ++t) {
+      for (int a = 0; a < 3; ++a) {
+        const int i = index[std::size_t(F(t, a))], j = index[std::size_t(F(t, (a + 1) % 3))];
+        if (i >= 0 && j >= 0 && i != j) visit(std::max(i, j), std::min(i, j));
+      }
+    }
+  };
+  forEachPair([&](int, int col) { ++offsets[std::size_t(col) + 1]; });
+  for (int c = 0; c < unknowns; ++c) offsets[std::size_t(c) + 1] += offsets[std::size_t(c)] + 1;  // + the diagonal
+  std::vector<int> rows(std::size_t(offsets.back())), fill(offsets.begin(), offsets.end() - 1);
+  for (int c = 0; c < unknowns; ++c) rows[std::size_t(fill[std::size_t(c)]++)] = c;
+  forEachPair([&](int row, int col) { rows[std::size_t(fill[std::size_t(col)]++)] = row; });
+  detail::SpMatC A(unknowns, unknowns);
+  A.resizeNonZeros(Eigen::Index(rows.size()));
+  int k = 0;
+  for (int c = 0; c < unknowns; ++c) {
+    A.outerIndexPtr()[c] = k;
+    const auto begin = rows.begin() + offsets[std::size_t(c)], end = rows.begin() + offsets[std::size_t(c) + 1];
+    std::sort(begin, end);  // the diagonal first (every other row is later); an interior edge twice
+    for (auto it = begin; it != end; ++it) {
+      if (it == begin || *it != *(it - 1)) A.innerIndexPtr()[k++] = *it;
+    }
+  }
+  A.outerIndexPtr()[unknowns] = k;
+  A.resizeNonZeros(k);
+  A.coeffs().setZero();
+  return A;
+}
 
 // Two boundary vertices roughly a diameter apart (two farthest-point sweeps over the boundary).
 std::array<int, 2> farBoundaryPair(const Eigen::MatrixX3d& V, const std::vector<int>& loop) {
@@ -90,8 +126,10 @@ Result<LscmResult> lscm(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, co
   for (int p = 0; p < 2; ++p) known[std::size_t(result.pinned[std::size_t(p)])] = Complex(pinUv(p, 0), pinUv(p, 1));
 
   const TriangleFrames frames = triangleFrames(V, F);
-  std::vector<Eigen::Triplet<Complex, int>> trip;
-  trip.reserve(std::size_t(F.rows()) * 6);
+  detail::SpMatC A = lowerPatternOfFaces(F, index, unknowns);
+  Complex* values = A.valuePtr();
+  const int* outer = A.outerIndexPtr();
+  const int* inner = A.innerIndexPtr();
   Eigen::VectorXcd rhs = Eigen::VectorXcd::Zero(unknowns);
   for (Eigen::Index t = 0; t < F.rows(); ++t) {
     Complex w[3];
@@ -108,16 +146,15 @@ Result<LscmResult> lscm(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, co
         if (var[b] < 0) {
           rhs(var[a]) -= q * known[std::size_t(F(t, b))];
         } else if (var[a] > var[b]) {
-          trip.emplace_back(var[a], var[b], q);
+          int k = outer[var[b]];  // a column holds a vertex's few later neighbours
+          while (inner[k] != var[a]) ++k;
+          values[k] += q;
         } else if (var[a] == var[b]) {
-          trip.emplace_back(var[a], var[a], Complex(area * std::norm(w[a]), 0.0));  // exactly real
+          values[outer[var[a]]] += Complex(area * std::norm(w[a]), 0.0);  // exactly real; first in its column
         }
       }
     }
   }
-  detail::SpMatC A(unknowns, unknowns);
-  A.setFromTriplets(trip.begin(), trip.end());
-  A.makeCompressed();
   if (context.stopRequested()) return Error{ErrorCode::Cancelled, "LSCM cancelled"};
   context.progress(0.3, "LSCM: factorizing");
   detail::ComplexSparseCholesky chol;
