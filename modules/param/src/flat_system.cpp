@@ -7,7 +7,9 @@
 
 namespace recto::param::detail {
 
-void ReducedAssembler::build(const Eigen::MatrixX3i& F, int axes, const std::array<const ConstraintElimination*, 2>& elim) {
+void ReducedAssembler::build(const Eigen::MatrixX3i& F, int axes, const std::array<const ConstraintElimination*, 2>& elim,
+                             const std::vector<char>* coupled) {
+  RECTO_CHECK(coupled == nullptr || coupled->size() == std::size_t(F.rows()), "ReducedAssembler: one coupling flag per triangle");
   axes_ = axes;
   elim_ = elim;
   nv_ = elim[0]->variables();
@@ -28,10 +30,12 @@ void ReducedAssembler::build(const Eigen::MatrixX3i& F, int axes, const std::arr
   local_.reserve(rowOf.capacity());
   triStart_.assign(std::size_t(F.rows()) + 1, 0);
   for (Eigen::Index t = 0; t < F.rows(); ++t) {
+    const bool crossAxes = coupled == nullptr || (*coupled)[std::size_t(t)] != 0;
     for (int q = 0; q < local; ++q) {
       const auto& rowsQ = elim[std::size_t(q / 3)]->basisRows()[std::size_t(F(t, q % 3))];
       const int offQ = offset_[std::size_t(q / 3)];
       for (int p = 0; p < local; ++p) {
+        if (!crossAxes && p / 3 != q / 3) continue;
         const auto& rowsP = elim[std::size_t(p / 3)]->basisRows()[std::size_t(F(t, p % 3))];
         const int offP = offset_[std::size_t(p / 3)];
         for (const auto& [fi, ci] : rowsP) {

@@ -20,8 +20,12 @@ class ReducedAssembler {
  public:
   /// axes: 1 (one flat coordinate, local block 3×3) or 2 (u and v, local block 6×6 ordered
   /// u0 u1 u2 v0 v1 v2). basisRows[a]: rows of axis a's null-space basis; offsets[a]: where
-  /// axis a's free variables start in the reduced vector.
-  void build(const Eigen::MatrixX3i& F, int axes, const std::array<const ConstraintElimination*, 2>& elim);
+  /// axis a's free variables start in the reduced vector. coupled (with two axes, optional):
+  /// the triangles whose blocks couple u and v; the others' u–v entries are left out of the
+  /// pattern (and ignored by assemble), which keeps the factor of a mostly uncoupled system
+  /// near the fill of two scalar ones.
+  void build(const Eigen::MatrixX3i& F, int axes, const std::array<const ConstraintElimination*, 2>& elim,
+             const std::vector<char>* coupled = nullptr);
   /// blocks: #F local blocks, (3·axes)² values each, column-major.
   void assemble(const std::vector<double>& blocks, SpMat& out) const;
   /// Nᵀ g for a full-space vector g (size axes·#V, axis-major).

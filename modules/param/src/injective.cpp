@@ -137,9 +137,28 @@ struct InjectiveSolver::Impl {
   detail::SpMat H;
   bool ready = false;
   bool assemblerReady = false;  // the 2-axis Newton assembler, built on the first barrier step
+  std::vector<char> coupled;    // triangles whose Hessian blocks couple u and v in its pattern
+  std::vector<char> activeNow;  // where the barrier acts at the current iterate
+
+  // coupled ∪ active, plus the triangles sharing a vertex with a newly active one (the barrier
+  // front moves by about a ring per Newton step).
+  void growCoupledSet(const std::vector<char>& active) {
+    std::vector<char> nearNew(std::size_t(nv()), 0);
+    for (Eigen::Index t = 0; t < F().rows(); ++t) {
+      if (active[std::size_t(t)] != 0 && coupled[std::size_t(t)] == 0) {
+        for (int k = 0; k < 3; ++k) nearNew[std::size_t(F()(t, k))] = 1;
+      }
+    }
+    for (Eigen::Index t = 0; t < F().rows(); ++t) {
+      const bool ring = nearNew[std::size_t(F()(t, 0))] != 0 || nearNew[std::size_t(F()(t, 1))] != 0 ||
+                        nearNew[std::size_t(F()(t, 2))] != 0;
+      if (ring || active[std::size_t(t)] != 0) coupled[std::size_t(t)] = 1;
+    }
+  }
   // `chol` holds the factorization of a Newton Hessian of this solve, and the last step taken
   // with it went well enough to take the next one with it too (see newtonStep).
   bool factorCurrent = false, reuseFactor = false;
+  double lastStepDecrement = 0;  // the previous step's Newton decrement (absolute)
   // Per solve.
   std::vector<Eigen::Matrix2d> T;
   std::vector<double> s;  // barrier scale per triangle
@@ -207,12 +226,15 @@ struct InjectiveSolver::Impl {
   }
 
   // Per-triangle gradient (and, with blocks != nullptr, the clamped 6×6 Hessian blocks) of the
-  // energy at uv; returns whether any barrier is active.
-  bool localTerms(const Eigen::MatrixX2d& uv, Eigen::VectorXd& g, std::vector<double>* blocksOut) const {
+  // energy at uv; returns whether any barrier is active, and marks in activeOut (optional) the
+  // triangles where one is: only their blocks couple u and v.
+  bool localTerms(const Eigen::MatrixX2d& uv, Eigen::VectorXd& g, std::vector<double>* blocksOut,
+                  std::vector<char>* activeOut = nullptr) const {
     const auto& fr = system.frames();
     const int n = nv();
     const Eigen::Index nf = F().rows();
     g.setZero(2 * n);
+    if (activeOut != nullptr) activeOut->assign(std::size_t(nf), 0);
     bool active = false;
     const double mu = options.barrierWeight, tau = options.barrierThreshold;
     for (Eigen::Index t = 0; t < nf; ++t) {
@@ -227,6 +249,7 @@ struct InjectiveSolver::Impl {
       const Barrier b = barrier(det / (tau * st));
       if (b.d1 != 0 || b.d2 != 0) {
         active = true;
+        if (activeOut != nullptr) (*activeOut)[std::size_t(t)] = 1;
         Vec4 cof;
         cof << J(1, 1), -J(1, 0), -J(0, 1), J(0, 0);
         gJ += A * mu * b.d1 / tau * cof;
@@ -296,13 +319,20 @@ struct InjectiveSolver::Impl {
       if (bound <= options.tolerance * e0) return Step{};
       reused = factorCurrent && reuseFactor;
       if (!reused) {
-        if (!assemblerReady) {
-          assembler.build(F(), 2, {&system.elimination(0), &system.elimination(1)});
+        blocks.resize(std::size_t(F().rows()) * 36);
+        localTerms(uv, g, &blocks, &activeNow);
+        // The pattern couples u and v only in triangles where the barrier acts (elsewhere the
+        // Hessian is two scalar Laplacians); it grows, with a ring, when the barrier reaches
+        // further, so it is rebuilt and re-analysed a few times per solve at most.
+        bool grows = !assemblerReady || coupled.size() != activeNow.size();
+        if (coupled.size() != activeNow.size()) coupled.assign(activeNow.size(), 0);
+        for (std::size_t t = 0; t < activeNow.size() && !grows; ++t) grows = activeNow[t] != 0 && coupled[t] == 0;
+        if (grows) {
+          growCoupledSet(activeNow);
+          assembler.build(F(), 2, {&system.elimination(0), &system.elimination(1)}, &coupled);
           H = detail::SpMat();  // the old values do not fit the new pattern
           assemblerReady = true;
         }
-        blocks.resize(std::size_t(F().rows()) * 36);
-        localTerms(uv, g, &blocks);
         assembler.assemble(blocks, H);
         if (auto st = chol.compute(H); !st) return Error{ErrorCode::Internal, "the Newton system is not positive definite"};
         factorCurrent = true;
@@ -324,6 +354,10 @@ struct InjectiveSolver::Impl {
         // still positive definite Hessian) while full steps achieve at least half the model's
         // decrease; otherwise the next step refactorizes.
         reuseFactor = active && alpha == 1.0 && e0 - e >= 0.25 * decrement;
+        // A stale Hessian converges linearly: once the decrement no longer halves per step,
+        // a fresh factorization (quadratic convergence) costs less than the steps it saves.
+        if (reused && decrement > 0.5 * lastStepDecrement) reuseFactor = false;
+        lastStepDecrement = decrement;
         const double scale = std::max(e0, 1e-300);
         if (reused && decrement <= options.tolerance * scale) reuseFactor = false;  // confirm with a fresh one
         return Step{decrement / scale, (e0 - e) / scale, reused};
@@ -501,6 +535,7 @@ Result<InjectiveResult> InjectiveSolver::Impl::run(const Eigen::MatrixX2d* start
   if (auto st = system.setValues(constraints, start != nullptr ? *start : Eigen::MatrixX2d()); !st) return st.error();
   prepareTargets(targets);
   factorCurrent = reuseFactor = false;
+  lastStepDecrement = 0;
   InjectiveResult r;
   context.progress(0.0, "injective inversion: linear solve");
   const Eigen::MatrixX2d linear = system.solveLinear(targets, nullptr);

@@ -18,7 +18,7 @@ constexpr int kHubDegree = 32;
 // The separator's dense Schur complement must stay small beside the sparse work it saves.
 constexpr int kMaxSeparator = 2000;
 // The two domains are factorized side by side, so the larger one sets the time: the cut takes
-// the narrowest level set that leaves at least this share of the unknowns on either side.
+// the narrowest level set that leaves at least this share of the work on either side.
 constexpr double kMinDomainShare = 0.47;
 
 // Levels of a breadth-first search from `start` over the unknowns that are not hubs; −1 where
@@ -261,18 +261,32 @@ std::unique_ptr<TwoDomainCholesky<Scalar>> TwoDomainCholesky<Scalar>::analyze(co
   for (int sweep = 0; sweep < 2; ++sweep) start = breadthFirstLevels(offsets, neighbours, hub, start, level, queue);
   breadthFirstLevels(offsets, neighbours, hub, start, level, queue);
   const int deepest = *std::max_element(level.begin(), level.end());
-  std::vector<int> count(std::size_t(deepest) + 2, 0);  // the last: hubs and other pieces
+  // Per level: its unknowns (the separator's size if cut there) and their work; the last slot
+  // holds hubs and the pieces the search did not reach.
+  std::vector<int> count(std::size_t(deepest) + 2, 0);
+  std::vector<double> work(count.size(), 0.0);
+  double total = 0;
   for (int u = 0; u < n; ++u) {
-    if (hub[std::size_t(u)] == 0) ++count[level[std::size_t(u)] >= 0 ? std::size_t(level[std::size_t(u)]) : count.size() - 1];
+    if (hub[std::size_t(u)] != 0) continue;
+    const std::size_t l = level[std::size_t(u)] >= 0 ? std::size_t(level[std::size_t(u)]) : count.size() - 1;
+    // An unknown's work grows about as the cube of its entries here (measured on the injective
+    // bench, whose u–v coupled disc has twice the entries: with the cube the domains took 33 and
+    // 34 ms, with the count 52 and 23 ms).
+    const double degree = 1.0 + offsets[std::size_t(u) + 1] - offsets[std::size_t(u)];
+    const double w = degree * degree * degree;
+    ++count[l];
+    work[l] += w;
+    total += w;
   }
-  int cut = -1, before = 0;
+  int cut = -1;
+  double before = 0;
   for (int l = 0; l <= deepest; ++l) {
-    const int after = n - before - count[std::size_t(l)];
-    if (before >= kMinDomainShare * n && after >= kMinDomainShare * n &&
+    const double after = total - before - work[std::size_t(l)];
+    if (before >= kMinDomainShare * total && after >= kMinDomainShare * total &&
         (cut < 0 || count[std::size_t(l)] < count[std::size_t(cut)])) {
       cut = l;
     }
-    before += count[std::size_t(l)];
+    before += work[std::size_t(l)];
   }
   if (cut < 0) return nullptr;
   std::vector<int> first, second, separator;
