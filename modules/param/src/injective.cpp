@@ -140,20 +140,25 @@ struct InjectiveSolver::Impl {
   std::vector<char> coupled;    // triangles whose Hessian blocks couple u and v in its pattern
   std::vector<char> activeNow;  // where the barrier acts at the current iterate
 
-  // coupled ∪ active, plus the triangles sharing a vertex with a newly active one (the barrier
-  // front moves by about a ring per Newton step).
+  // coupled ∪ active, plus kCouplingRings rings of triangles around the newly active ones: the
+  // barrier front moves a little per Newton step, and each growth costs a new analysis.
   void growCoupledSet(const std::vector<char>& active) {
-    std::vector<char> nearNew(std::size_t(nv()), 0);
-    for (Eigen::Index t = 0; t < F().rows(); ++t) {
-      if (active[std::size_t(t)] != 0 && coupled[std::size_t(t)] == 0) {
-        for (int k = 0; k < 3; ++k) nearNew[std::size_t(F()(t, k))] = 1;
+    constexpr int kCouplingRings = 3;
+    std::vector<char> grown(coupled.size(), 0), near(std::size_t(nv()), 0);
+    for (std::size_t t = 0; t < active.size(); ++t) grown[t] = active[t] != 0 && coupled[t] == 0;
+    for (int ring = 0; ring < kCouplingRings; ++ring) {
+      for (Eigen::Index t = 0; t < F().rows(); ++t) {
+        if (grown[std::size_t(t)] != 0) {
+          for (int k = 0; k < 3; ++k) near[std::size_t(F()(t, k))] = 1;
+        }
+      }
+      for (Eigen::Index t = 0; t < F().rows(); ++t) {
+        if (near[std::size_t(F()(t, 0))] != 0 || near[std::size_t(F()(t, 1))] != 0 || near[std::size_t(F()(t, 2))] != 0) {
+          grown[std::size_t(t)] = 1;
+        }
       }
     }
-    for (Eigen::Index t = 0; t < F().rows(); ++t) {
-      const bool ring = nearNew[std::size_t(F()(t, 0))] != 0 || nearNew[std::size_t(F()(t, 1))] != 0 ||
-                        nearNew[std::size_t(F()(t, 2))] != 0;
-      if (ring || active[std::size_t(t)] != 0) coupled[std::size_t(t)] = 1;
-    }
+    for (std::size_t t = 0; t < coupled.size(); ++t) coupled[t] = coupled[t] != 0 || grown[t] != 0 || active[t] != 0;
   }
   // `chol` holds the factorization of a Newton Hessian of this solve, and the last step taken
   // with it went well enough to take the next one with it too (see newtonStep).
@@ -322,13 +327,22 @@ struct InjectiveSolver::Impl {
         blocks.resize(std::size_t(F().rows()) * 36);
         localTerms(uv, g, &blocks, &activeNow);
         // The pattern couples u and v only in triangles where the barrier acts (elsewhere the
-        // Hessian is two scalar Laplacians); it grows, with a ring, when the barrier reaches
+        // Hessian is two scalar Laplacians); it grows, with rings, when the barrier reaches
         // further, so it is rebuilt and re-analysed a few times per solve at most.
-        bool grows = !assemblerReady || coupled.size() != activeNow.size();
+        const bool first = !assemblerReady || coupled.size() != activeNow.size();
         if (coupled.size() != activeNow.size()) coupled.assign(activeNow.size(), 0);
-        for (std::size_t t = 0; t < activeNow.size() && !grows; ++t) grows = activeNow[t] != 0 && coupled[t] == 0;
+        std::vector<char> needed = activeNow;
+        if (first) {
+          // Where the targets themselves are within the barrier's reach (reflected or nearly
+          // degenerate), the barrier will hold the map: coupled from the start.
+          for (std::size_t t = 0; t < T.size(); ++t) {
+            if (T[t].determinant() < options.barrierThreshold * s[t]) needed[t] = 1;
+          }
+        }
+        bool grows = first;
+        for (std::size_t t = 0; t < needed.size() && !grows; ++t) grows = needed[t] != 0 && coupled[t] == 0;
         if (grows) {
-          growCoupledSet(activeNow);
+          growCoupledSet(needed);
           assembler.build(F(), 2, {&system.elimination(0), &system.elimination(1)}, &coupled);
           H = detail::SpMat();  // the old values do not fit the new pattern
           assemblerReady = true;
