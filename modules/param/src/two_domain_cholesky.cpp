@@ -1,6 +1,7 @@
 #include "two_domain_cholesky.h"
 
 #include <algorithm>
+#include <exception>
 #include <numeric>
 #include <thread>
 
@@ -51,13 +52,27 @@ Scalar conjugate(Scalar v) {
   }
 }
 
-// Runs work(0) here and work(1) on a second thread where the machine has one.
+// Runs work(0) here and work(1) on a second thread where the machine has one; an exception
+// on the second thread (a failed check) is rethrown here, after both have finished.
 template <typename Work>
 void onBothDomains(Work&& work) {
   if (std::thread::hardware_concurrency() > 1) {
-    std::thread second([&] { work(1); });
-    work(0);
+    std::exception_ptr failure;
+    std::thread second([&] {
+      try {
+        work(1);
+      } catch (...) {
+        failure = std::current_exception();
+      }
+    });
+    try {
+      work(0);
+    } catch (...) {
+      second.join();
+      throw;
+    }
     second.join();
+    if (failure) std::rethrow_exception(failure);
   } else {
     work(0);
     work(1);
