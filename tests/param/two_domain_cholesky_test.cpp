@@ -7,9 +7,9 @@
 #include <numeric>
 #include <random>
 
+#include "../mesh/grid_mesh.h"
 #include "recto/mesh/topology.h"
 #include "recto/param/harmonic.h"
-#include "sheet_meshes.h"
 #include "sparse_cholesky.h"
 #include "two_domain_cholesky.h"
 
@@ -213,15 +213,7 @@ TEST(TwoDomainCholesky, HarmonicInterpolationOfALargeGridStaysExact) {
   // x² − y² is discrete harmonic for the 5-point stencil, which the cotangent weights of a grid
   // with regular diagonals are: the interior must match it to rounding, split or not.
   const int n = 130;
-  mesh::TriangleMesh grid = test::planarGrid(n, n, 0.5);
-  int f = 0;
-  for (int j = 0; j < n; ++j) {
-    for (int i = 0; i < n; ++i) {
-      const int a = j * (n + 1) + i, b = a + 1, c = a + n + 1, d = c + 1;
-      grid.F.row(f++) << a, b, d;
-      grid.F.row(f++) << a, d, c;
-    }
-  }
+  const mesh::TriangleMesh grid = mesh::test::gridMesh(n, n, 0.5);
   std::vector<int> boundary;
   for (int v = 0; v < grid.V.rows(); ++v) {
     const int i = v % (n + 1), j = v / (n + 1);
