@@ -61,6 +61,12 @@ TEST_F(ColmapSfm, KermitRegistersEveryImageAndMatchesTheReference) {
   EXPECT_TRUE(std::is_sorted(fractions.begin(), fractions.end())) << "progress never goes back";
   EXPECT_GT(fractions.size(), 20u) << "progress was parsed from COLMAP's output";
   EXPECT_TRUE(fs::exists(dir / "run" / "log" / "colmap.log"));
+  // COLMAP's own glog files (the mapper's solver reports) are kept with the run, not in /tmp.
+  int glogFiles = 0;
+  for (const auto& entry : fs::directory_iterator(dir / "run" / "log")) {
+    glogFiles += entry.path().filename().string().rfind("colmap.", 0) == 0 && entry.path().filename() != "colmap.log";
+  }
+  EXPECT_GT(glogFiles, 0);
 
   // Camera centres agree with the reference reconstruction up to a similarity.
   const auto reference = bundlerCentres(*data / "multiview/kermit/reference/bundle.out");

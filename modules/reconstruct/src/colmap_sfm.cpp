@@ -12,6 +12,7 @@
 #include "recto/core/child_process.h"
 #include "recto/core/durable_file.h"
 #include "recto/core/log.h"
+#include "colmap_child.h"
 #include "recto/reconstruct/colmap_database.h"
 
 namespace recto::reconstruct {
@@ -37,12 +38,9 @@ std::optional<double> fractionOf(const std::smatch& m, int done, int total) {
 }
 
 Status runStep(const Step& step, const SfmOptions& options, const fs::path& logFile, const JobContext& context) {
-  ChildProcessOptions child;
-  child.program = options.colmapExecutable;
-  child.arguments = {step.command};
-  child.arguments.insert(child.arguments.end(), step.arguments.begin(), step.arguments.end());
-  child.environment["QT_QPA_PLATFORM"] = "offscreen";  // COLMAP links Qt; there may be no display
-  child.logFile = logFile;
+  std::vector<std::string> arguments{step.command};
+  arguments.insert(arguments.end(), step.arguments.begin(), step.arguments.end());
+  const ChildProcessOptions child = detail::colmapChild(options.colmapExecutable, std::move(arguments), logFile);
   context.progress(step.begin, step.name);
   auto result = runChildProcess(
       child,
@@ -235,11 +233,7 @@ Result<int> guardFocalDrift(const fs::path& runFolder, const std::map<std::strin
 }  // namespace
 
 Result<std::string> colmapVersion(const std::string& executable, const fs::path& logFile) {
-  ChildProcessOptions child;
-  child.program = executable;
-  child.arguments = {"-h"};
-  child.environment["QT_QPA_PLATFORM"] = "offscreen";
-  child.logFile = logFile;
+  const ChildProcessOptions child = detail::colmapChild(executable, {"-h"}, logFile);
   std::vector<std::string> lines;
   auto result = runChildProcess(child, [&](std::string_view line) { if (lines.size() < 2) lines.emplace_back(line); },
                                 JobContext::none());

@@ -10,6 +10,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "colmap_child.h"
 #include "recto/core/child_process.h"
 #include "recto/core/log.h"
 #include "recto/mesh/mesh_io.h"
@@ -246,19 +247,15 @@ Result<SurfaceMeshResult> meshPointCloud(const mesh::TriangleMesh& cloud, const 
   if (auto s = writeOrientedPly(input, cloud); !s) return s.error();
   if (context.stopRequested()) return Error{ErrorCode::Cancelled, "meshing cancelled"};
 
-  ChildProcessOptions child;
-  child.program = options.colmapExecutable;
-  child.arguments = {"poisson_mesher",
-                     "--input_path", input.string(),
-                     "--output_path", output.string(),
-                     "--PoissonMeshing.depth", std::to_string(depth),
-                     "--PoissonMeshing.point_weight", std::to_string(options.pointWeight),
-                     "--PoissonMeshing.trim", "0",
-                     "--PoissonMeshing.num_threads", options.threads == 0 ? "-1" : std::to_string(options.threads)};
-  child.environment["QT_QPA_PLATFORM"] = "offscreen";
+  ChildProcessOptions child = detail::colmapChild(
+      options.colmapExecutable,
+      {"poisson_mesher", "--input_path", input.string(), "--output_path", output.string(), "--PoissonMeshing.depth",
+       std::to_string(depth), "--PoissonMeshing.point_weight", std::to_string(options.pointWeight),
+       "--PoissonMeshing.trim", "0", "--PoissonMeshing.num_threads",
+       options.threads == 0 ? "-1" : std::to_string(options.threads)},
+      logFile);
   // PoissonRecon's OpenMP threads spin while they wait; on a shared machine that starves them.
   child.environment["OMP_WAIT_POLICY"] = "PASSIVE";
-  child.logFile = logFile;
   context.progress(0.05, "Poisson reconstruction");
   auto run = runChildProcess(child, [](std::string_view) {}, context);
   if (!run) {
