@@ -10,6 +10,12 @@
 
 namespace recto::param::detail {
 
+// Above this many unknowns the supernodal factorization wins: its dense BLAS blocks grow with
+// the fill. Measured here on sheet meshes (AMD, Debian's ATLAS): at 25k complex unknowns
+// simplicial takes half the time, at 100k they tie, at 250k supernodal takes half (LSCM of a
+// 500k-triangle sheet: 5.1 → 3.8 s).
+inline constexpr Eigen::Index kSupernodalAbove = 100000;
+
 template <typename Matrix>
 class CholmodDecomposition : public Eigen::CholmodDecomposition<Matrix, Eigen::Lower> {
  public:
@@ -20,6 +26,11 @@ class CholmodDecomposition : public Eigen::CholmodDecomposition<Matrix, Eigen::L
     // Failures come back as Status; CHOLMOD must not print to the user's terminal.
     this->cholmod().print = 0;
     this->cholmod().error_handler = nullptr;
+  }
+
+  /// Supernodal above kSupernodalAbove unknowns, simplicial LLᴴ below.
+  void setModeForSize(Eigen::Index unknowns) {
+    this->setMode(unknowns > kSupernodalAbove ? Eigen::CholmodSupernodalLLt : Eigen::CholmodSimplicialLLt);
   }
 
   /// Symbolic analysis of A's pattern eliminating in `order` (order[k]: the unknown eliminated

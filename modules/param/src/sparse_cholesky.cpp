@@ -12,12 +12,6 @@
 
 namespace recto::param::detail {
 
-// Above this many unknowns the supernodal factorization wins: its dense BLAS blocks grow with
-// the fill. Measured here on sheet meshes (AMD, Debian's ATLAS): at 25k complex unknowns
-// simplicial takes half the time, at 100k they tie, at 250k supernodal takes half (LSCM of a
-// 500k-triangle sheet: 5.1 → 3.8 s).
-constexpr Eigen::Index kSupernodalAbove = 100000;
-
 // From this many unknowns a system is split in two domains factorized side by side
 // (two_domain_cholesky.h); below it the threads and the dense separator do not pay.
 constexpr Eigen::Index kSplitFrom = 12000;
@@ -99,7 +93,7 @@ template <typename Analysis>
 void BasicSparseCholesky<Scalar>::analyzeWith(const Matrix& A, Analysis&& analysis) {
   RECTO_CHECK(A.rows() == A.cols() && A.isCompressed(), "SparseCholesky needs a square compressed matrix");
   impl_->split.reset();
-  impl_->chol.setMode(A.rows() > kSupernodalAbove ? Eigen::CholmodSupernodalLLt : Eigen::CholmodSimplicialLLt);
+  impl_->chol.setModeForSize(A.rows());
   analysis();
   outer_.assign(A.outerIndexPtr(), A.outerIndexPtr() + A.outerSize() + 1);
   inner_.assign(A.innerIndexPtr(), A.innerIndexPtr() + A.nonZeros());

@@ -43,15 +43,6 @@ int breadthFirstLevels(const std::vector<int>& offsets, const std::vector<int>& 
   return queue[tail - 1];
 }
 
-template <typename Scalar>
-Scalar conjugate(Scalar v) {
-  if constexpr (std::is_same_v<Scalar, double>) {
-    return v;
-  } else {
-    return std::conj(v);
-  }
-}
-
 // Runs work(0) here and work(1) on a second thread where the machine has one; an exception
 // on the second thread (a failed check) is rethrown here, after both have finished.
 template <typename Work>
@@ -183,7 +174,7 @@ void TwoDomainCholesky<Scalar>::Domain::build(const Matrix& A, const std::vector
     conjugated[k] = sorted[k].conj ? 1 : 0;
   }
 
-  chol.setMode(n > 100000 ? Eigen::CholmodSupernodalLLt : Eigen::CholmodSimplicialLLt);
+  chol.setModeForSize(n);
   std::vector<int> identity(static_cast<std::size_t>(n));
   std::iota(identity.begin(), identity.end(), 0);
   // Without a postorder the separator stays last, where its block is read.
@@ -197,7 +188,7 @@ void TwoDomainCholesky<Scalar>::Domain::factorize(const Matrix& A) {
   const Scalar* values = A.valuePtr();
   Scalar* m = M.valuePtr();
   for (std::size_t k = 0; k < source.size(); ++k) {
-    m[k] = conjugated[k] != 0 ? conjugate(values[source[k]]) : values[source[k]];
+    m[k] = conjugated[k] != 0 ? Eigen::numext::conj(values[source[k]]) : values[source[k]];
   }
   chol.factorize(M);
   if (chol.info() != Eigen::Success) {
@@ -353,7 +344,6 @@ Status TwoDomainCholesky<Scalar>::factorize(const Matrix& A) {
   DenseMatrix schur = products[0] + products[1];
   const Scalar* values = A.valuePtr();
   for (const SeparatorEntry& e : separatorEntries_) schur(e.row, e.col) -= values[e.source];
-  RECTO_CHECK(schur.rows() == k, "TwoDomainCholesky: separator block of the wrong size");
   schur_.compute(schur);
   if (schur_.info() != Eigen::Success) {
     return Error{ErrorCode::BadInput, "the linear system is singular or not positive definite"};
