@@ -100,6 +100,58 @@ TEST(SurfaceMesher, TrimRemovesFacesFarFromThePoints) {
   EXPECT_LE(out.V.col(0).maxCoeff(), 1.0);
 }
 
+// A flat 70 × 20 mm grid surface (0.5 mm) over points on [0, 60] × [0, 20] (0.2 mm) that miss
+// a disc of radius 1.5 mm about (15, 10) and one of radius 6 mm about (45, 10).
+struct GappedSheet {
+  mesh::TriangleMesh surface, cloud;
+  GappedSheet() {
+    const int nx = 141, ny = 41;
+    surface.V.resize(nx * ny, 3);
+    for (int j = 0; j < ny; ++j) {
+      for (int i = 0; i < nx; ++i) surface.V.row(j * nx + i) << 0.5 * i, 0.5 * j, 0.0;
+    }
+    surface.F.resize(2 * (nx - 1) * (ny - 1), 3);
+    int f = 0;
+    for (int j = 0; j + 1 < ny; ++j) {
+      for (int i = 0; i + 1 < nx; ++i) {
+        const int a = j * nx + i;
+        surface.F.row(f++) << a, a + 1, a + nx + 1;
+        surface.F.row(f++) << a, a + nx + 1, a + nx;
+      }
+    }
+    std::vector<Eigen::Vector3d> points;
+    for (int j = 0; j <= 100; ++j) {
+      for (int i = 0; i <= 300; ++i) {
+        const Eigen::Vector3d p(0.2 * i, 0.2 * j, 0.0);
+        if ((p.head<2>() - Eigen::Vector2d(15, 10)).norm() < 1.5 || (p.head<2>() - Eigen::Vector2d(45, 10)).norm() < 6) continue;
+        points.push_back(p);
+      }
+    }
+    cloud.V.resize(Eigen::Index(points.size()), 3);
+    for (std::size_t i = 0; i < points.size(); ++i) cloud.V.row(Eigen::Index(i)) = points[i].transpose();
+  }
+  // The distance from `centre` to the nearest vertex of `m`.
+  static double clearance(const mesh::TriangleMesh& m, const Eigen::Vector2d& centre) {
+    double d = 1e9;
+    for (Eigen::Index v = 0; v < m.V.rows(); ++v) d = std::min(d, (m.V.row(v).head<2>().transpose() - centre).norm());
+    return d;
+  }
+};
+
+TEST(SurfaceMesher, TrimKeepsSmallEnclosedGapsButNotHolesOrTheOutline) {
+  const GappedSheet sheet;
+  PointTrimOptions trim;
+  trim.maxGapAreaSpacings = 0;
+  const auto cut = trimToPoints(sheet.surface, sheet.cloud, 0.2, trim);
+  EXPECT_GT(GappedSheet::clearance(cut, {15, 10}), 0.7);  // the small gap was cut out
+  trim.maxGapAreaSpacings = 600;  // 24 mm²: the small gap's ≈ 7 mm², the hole's ≈ 113 mm²
+  const auto kept = trimToPoints(sheet.surface, sheet.cloud, 0.2, trim);
+  EXPECT_LT(GappedSheet::clearance(kept, {15, 10}), 1e-9);  // the small gap stays
+  EXPECT_GT(GappedSheet::clearance(kept, {45, 10}), 5.0);   // the hole stays open to the points' edge
+  EXPECT_LT(kept.V.col(0).maxCoeff(), 61.0);                // and the outline stays at the points'
+  EXPECT_EQ(mesh::boundaryLoops(kept.F, int(kept.V.rows())).size(), 2u);  // outline and hole
+}
+
 TEST(SurfaceMesher, BadInputIsAClearError) {
   recto::test::TempDir dir;
   SurfaceMeshOptions options;

@@ -14,6 +14,7 @@
 #include "recto/core/child_process.h"
 #include "recto/core/log.h"
 #include "recto/mesh/mesh_io.h"
+#include "recto/mesh/topology.h"
 
 namespace recto::reconstruct {
 namespace fs = std::filesystem;
@@ -116,6 +117,31 @@ Status writeOrientedPly(const fs::path& path, const mesh::TriangleMesh& cloud) {
   return {};
 }
 
+// The faces the trim would remove, in edge-connected pieces: Poisson's closed surface beyond the
+// data is one large piece, so a piece of at most `maxArea` that does not reach the surface's own
+// boundary is a gap enclosed by kept parchment, and its faces are kept.
+void keepSmallGaps(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, double maxArea, std::vector<char>& keepFace) {
+  std::vector<int> removed;
+  for (Eigen::Index f = 0; f < F.rows(); ++f) {
+    if (!keepFace[std::size_t(f)]) removed.push_back(int(f));
+  }
+  Eigen::MatrixX3i R(Eigen::Index(removed.size()), 3);
+  for (std::size_t i = 0; i < removed.size(); ++i) R.row(Eigen::Index(i)) = F.row(removed[i]);
+  int count = 0;
+  const auto comp = mesh::faceComponents(R, int(V.rows()), &count);
+  std::vector<double> area(std::size_t(count), 0.0);
+  const Eigen::VectorXd a = mesh::faceAreas(V, R);
+  const mesh::EdgeTopology topology = mesh::edgeTopology(F, int(V.rows()));
+  std::vector<char> open(std::size_t(count), 0);
+  for (std::size_t i = 0; i < removed.size(); ++i) {
+    area[std::size_t(comp[i])] += a(Eigen::Index(i));
+    for (int k = 0; k < 3; ++k) open[std::size_t(comp[i])] |= topology.isBoundary(topology.faceEdges(removed[i], k));
+  }
+  for (std::size_t i = 0; i < removed.size(); ++i) {
+    if (!open[std::size_t(comp[i])] && area[std::size_t(comp[i])] <= maxArea) keepFace[std::size_t(removed[i])] = 1;
+  }
+}
+
 }  // namespace
 
 Status PointTrimOptions::Check() const {
@@ -124,6 +150,7 @@ Status PointTrimOptions::Check() const {
   if (!(densityRadiusSpacings > 0)) {
     return Error{ErrorCode::BadInput, "PointTrimOptions.densityRadiusSpacings must be positive"};
   }
+  if (!(maxGapAreaSpacings >= 0)) return Error{ErrorCode::BadInput, "PointTrimOptions.maxGapAreaSpacings must not be negative"};
   return {};
 }
 
@@ -179,11 +206,17 @@ mesh::TriangleMesh trimToPoints(const mesh::TriangleMesh& surface, const mesh::T
     keep[std::size_t(v)] = j >= 0 && (options.minNeighbours == 0 ||
                                       grid.countWithin(p, radius, options.minNeighbours) >= options.minNeighbours);
   }
+  std::vector<char> keepFace(std::size_t(surface.F.rows()));
+  for (Eigen::Index f = 0; f < surface.F.rows(); ++f) {
+    const auto corners = surface.F.row(f);
+    keepFace[std::size_t(f)] = keep[std::size_t(corners[0])] && keep[std::size_t(corners[1])] && keep[std::size_t(corners[2])];
+  }
+  if (options.maxGapAreaSpacings > 0) {
+    keepSmallGaps(surface.V, surface.F, options.maxGapAreaSpacings * spacing * spacing, keepFace);
+  }
   std::vector<int> faces;
   for (Eigen::Index f = 0; f < surface.F.rows(); ++f) {
-    if (keep[std::size_t(surface.F(f, 0))] && keep[std::size_t(surface.F(f, 1))] && keep[std::size_t(surface.F(f, 2))]) {
-      faces.push_back(int(f));
-    }
+    if (keepFace[std::size_t(f)]) faces.push_back(int(f));
   }
   std::vector<int> newIndex(std::size_t(nv), -1);
   int count = 0;
@@ -202,7 +235,14 @@ mesh::TriangleMesh trimToPoints(const mesh::TriangleMesh& surface, const mesh::T
     const int idx = newIndex[std::size_t(v)];
     if (idx < 0) continue;
     out.V.row(idx) = surface.V.row(v);
-    if (colours) out.C.row(idx) = cloud.C.row(nearestPoint[std::size_t(v)]);
+    if (!colours) continue;
+    // A vertex of a kept gap may have no point within reach: the colour of the nearest one.
+    int j = nearestPoint[std::size_t(v)];
+    for (double reach = 2 * maxDist; j < 0; reach *= 2) {
+      double dist = 0;
+      j = grid.nearest(surface.V.row(v).transpose(), reach, &dist);
+    }
+    out.C.row(idx) = cloud.C.row(j);
   }
   for (std::size_t i = 0; i < faces.size(); ++i) {
     for (int k = 0; k < 3; ++k) out.F(Eigen::Index(i), k) = newIndex[std::size_t(surface.F(faces[i], k))];

@@ -31,6 +31,13 @@ struct PointTrimOptions {
   /// density test).
   int minNeighbours = 3;
   double densityRadiusSpacings = 4.0;
+  /// A piece the tests above would cut out that kept faces enclose and that has at most this
+  /// many squared spacings of area stays (default 600; 0: none). Such a piece is a gap where the
+  /// stereo found no points on parchment that is there: on the synthetic folio (0.21 mm
+  /// spacing) up to 27 mm², a disc 5.8 mm across, smaller than its holes (10–24 mm across).
+  /// Cut out, each gap left a hole in the sheet that the clean-up filled with a flat fan or kept
+  /// (one run: 1071 fanned and 44 kept; with this default, 0 and 5, where the truth has 2).
+  double maxGapAreaSpacings = 600.0;
   [[nodiscard]] Status Check() const;
 };
 
@@ -71,9 +78,10 @@ struct SurfaceMeshResult {
 /// points), in the cloud's units; 0 for fewer than two distinct points.
 double medianPointSpacing(const Eigen::MatrixX3d& points);
 
-/// Removes faces of `surface` that lie far from the input points or where they are sparse (see
-/// PointTrimOptions), then the vertices no face uses; gives each remaining vertex the colour of
-/// its nearest input point when the cloud has colours. `spacing` as medianPointSpacing.
+/// Removes faces of `surface` that lie far from the input points or where they are sparse, but
+/// not small gaps enclosed by kept faces (see PointTrimOptions), then the vertices no face
+/// uses; gives each remaining vertex the colour of its nearest input point when the cloud has
+/// colours. `spacing` as medianPointSpacing.
 mesh::TriangleMesh trimToPoints(const mesh::TriangleMesh& surface, const mesh::TriangleMesh& cloud, double spacing,
                                 const PointTrimOptions& options);
 
