@@ -9,3 +9,7 @@ add_executable(bench_reconstruct_eval reconstruct_eval.cpp)
 target_include_directories(bench_reconstruct_eval PRIVATE ${PROJECT_SOURCE_DIR}/tests/reconstruct)
 target_link_libraries(bench_reconstruct_eval PRIVATE recto::reconstruct recto::quality recto::restore OpenImageIO::OpenImageIO)
 recto_target_defaults(bench_reconstruct_eval)
+# Meshing and clean-up again from a run's dense cloud, to compare their options on one cloud.
+add_executable(bench_remesh remesh_bench.cpp)
+target_link_libraries(bench_remesh PRIVATE recto::reconstruct)
+recto_target_defaults(bench_remesh)

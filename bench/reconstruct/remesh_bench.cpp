@@ -1,0 +1,61 @@
+// bench_remesh: meshing and clean-up again from a finished run's dense cloud, so that trim and
+// clean-up options can be compared on one cloud (COLMAP and the dense step vary from run to
+// run). Writes OUT_DIR/mesh/{surface,sheet}.ply and copies the run's sparse/ and dense/, so
+// that bench_reconstruct_eval OUT_DIR FOLIO_DIR measures the result.
+// Usage: bench_remesh RUN_DIR OUT_DIR [--max-gap-area SPACINGS2]
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include "recto/core/memory_tuning.h"
+#include "recto/mesh/mesh_io.h"
+#include "recto/reconstruct/sheet_cleanup.h"
+#include "recto/reconstruct/surface_mesher.h"
+
+namespace fs = std::filesystem;
+using namespace recto;
+
+namespace {
+
+int fail(const std::string& what) {
+  std::fprintf(stderr, "bench_remesh: %s\n", what.c_str());
+  return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  recto::keepFreedMemoryForReuse();
+  if (argc != 3 && !(argc == 5 && std::string(argv[3]) == "--max-gap-area")) {
+    return fail("usage: bench_remesh RUN_DIR OUT_DIR [--max-gap-area SPACINGS2]");
+  }
+  const fs::path run = argv[1], out = argv[2];
+  reconstruct::SurfaceMeshOptions options;
+  if (argc == 5) options.trim.maxGapAreaSpacings = std::atof(argv[4]);
+  if (auto s = options.Check(); !s) return fail(s.error().message);
+  if (fs::exists(out)) return fail(out.string() + " exists; give a new folder");
+  auto cloud = mesh::readPly(run / "dense" / "fused.ply");
+  if (!cloud) return fail(cloud.error().message);
+  std::error_code ec;
+  fs::create_directories(out / "mesh", ec);
+  for (const char* sub : {"sparse", "dense"}) fs::copy(run / sub, out / sub, fs::copy_options::recursive, ec);
+  if (ec) return fail("cannot copy the run's sparse/ and dense/ into " + out.string() + ": " + ec.message());
+
+  auto surface = reconstruct::meshPointCloud(*cloud, out / "mesh" / "poisson", options);
+  if (!surface) return fail(surface.error().message);
+  // The checker's corners are not in the run folder: the card, off the sheet, goes as a stray piece.
+  auto cleaned = reconstruct::cleanUpSheet(surface->mesh, {});
+  if (!cleaned) return fail(cleaned.error().message);
+  const auto& r = cleaned->report;
+  std::printf("max gap area %.0f spacings², point spacing %.4f\n", options.trim.maxGapAreaSpacings, surface->pointSpacing);
+  std::printf("Poisson %lld faces, %lld after the trim, %.1f s\n", static_cast<long long>(surface->poissonFaces),
+              static_cast<long long>(surface->mesh.F.rows()), surface->seconds);
+  std::printf("clean-up: %lld table faces, %d stray pieces (%lld faces), holes %d filled, %d kept; sheet %lld triangles\n",
+              static_cast<long long>(r.tableFaces), r.strayComponents, static_cast<long long>(r.strayFaces), r.holesFilled,
+              r.holesKept, static_cast<long long>(cleaned->sheet.F.rows()));
+  if (auto s = mesh::writePly(out / "mesh" / "surface.ply", surface->mesh); !s) return fail(s.error().message);
+  if (auto s = mesh::writePly(out / "mesh" / "sheet.ply", cleaned->sheet); !s) return fail(s.error().message);
+  std::printf("wrote %s\n", (out / "mesh" / "sheet.ply").string().c_str());
+  return 0;
+}
