@@ -38,9 +38,11 @@ int main(int argc, char** argv) {
   auto cloud = mesh::readPly(run / "dense" / "fused.ply");
   if (!cloud) return fail(cloud.error().message);
   std::error_code ec;
-  fs::create_directories(out / "mesh", ec);
-  for (const char* sub : {"sparse", "dense"}) fs::copy(run / sub, out / sub, fs::copy_options::recursive, ec);
-  if (ec) return fail("cannot copy the run's sparse/ and dense/ into " + out.string() + ": " + ec.message());
+  if (!fs::create_directories(out / "mesh", ec)) return fail("cannot create " + (out / "mesh").string() + ": " + ec.message());
+  for (const char* sub : {"sparse", "dense"}) {
+    fs::copy(run / sub, out / sub, fs::copy_options::recursive, ec);
+    if (ec) return fail("cannot copy the run's " + std::string(sub) + "/ into " + out.string() + ": " + ec.message());
+  }
 
   auto surface = reconstruct::meshPointCloud(*cloud, out / "mesh" / "poisson", options);
   if (!surface) return fail(surface.error().message);

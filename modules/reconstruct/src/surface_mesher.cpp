@@ -238,10 +238,7 @@ mesh::TriangleMesh trimToPoints(const mesh::TriangleMesh& surface, const mesh::T
     if (!colours) continue;
     // A vertex of a kept gap may have no point within reach: the colour of the nearest one.
     int j = nearestPoint[std::size_t(v)];
-    for (double reach = 2 * maxDist; j < 0; reach *= 2) {
-      double dist = 0;
-      j = grid.nearest(surface.V.row(v).transpose(), reach, &dist);
-    }
+    for (double reach = 2 * maxDist; j < 0; reach *= 2) j = grid.nearest(surface.V.row(v).transpose(), reach, nullptr);
     out.C.row(idx) = cloud.C.row(j);
   }
   for (std::size_t i = 0; i < faces.size(); ++i) {
