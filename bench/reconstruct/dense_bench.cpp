@@ -1,7 +1,8 @@
 // Runs denseStereo with the TRUE cameras of a synthetic folio (default: the set, 24
 // photographs at 1600 px) and reports per-stage times, point count, peak memory and accuracy
 // against the true sheet (median and 95th percentile distance, normals, coverage).
-//   bench_dense FOLIO [--runs N] [--threads N] [--max-image-size PX] [--iterations N] [--ply OUT.ply]
+//   bench_dense FOLIO [--runs N] [--threads N] [--max-image-size PX] [--iterations N] [--min-consistent N]
+//               [--ply OUT.ply]
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -23,7 +24,7 @@ namespace fs = std::filesystem;
 int main(int argc, char** argv) {
   recto::keepFreedMemoryForReuse();  // as the product's mains do: timings match the tools
   if (argc < 2) {
-    std::fprintf(stderr, "usage: bench_dense FOLIO [--runs N] [--threads N] [--max-image-size PX] [--iterations N] [--ply OUT]\n");
+    std::fprintf(stderr, "usage: bench_dense FOLIO [--runs N] [--threads N] [--max-image-size PX] [--iterations N] [--min-consistent N] [--ply OUT]\n");
     return 2;
   }
   const fs::path folio = argv[1];
@@ -37,6 +38,7 @@ int main(int argc, char** argv) {
     else if (a == "--threads") options.threads = std::atoi(argv[i + 1]);
     else if (a == "--max-image-size") options.maxImageSize = std::atoi(argv[i + 1]);
     else if (a == "--iterations") options.iterations = std::atoi(argv[i + 1]);
+    else if (a == "--min-consistent") options.minConsistentViews = std::atoi(argv[i + 1]);
     else if (a == "--ply") ply = argv[i + 1];
     else { std::fprintf(stderr, "bench_dense: unknown option %s\n", a.c_str()); return 2; }
   }

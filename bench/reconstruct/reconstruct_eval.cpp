@@ -6,7 +6,8 @@
 // accuracy of the QA maps computed from the reconstruction against the true cameras; and the
 // texture: the run's texture/folio.obj rendered at the true page positions of its (aligned)
 // vertices and correlated with the true page over the text block.
-// Usage: bench_reconstruct_eval RUN_DIR FOLIO_DIR
+// Where the missed area is: by views, outline, dense cloud, and the fold (under its flap, on it).
+// Usage: bench_reconstruct_eval RUN_DIR FOLIO_DIR [MISSED.png]
 #include <Eigen/Geometry>
 #include <OpenImageIO/imageio.h>
 
@@ -32,6 +33,7 @@
 #include "recto/reconstruct/colmap_model.h"
 #include "recto/reconstruct/sheet_cleanup.h"
 #include "recto/reconstruct/sheet_texture.h"
+#include "recto/reconstruct/visibility.h"
 #include "recto/restore/flat_raster.h"
 #include "recto/restore/restore_metrics.h"
 
@@ -219,9 +221,58 @@ int textureAgainstPage(const fs::path& run, const fs::path& folio, const Eigen::
   return 0;
 }
 
+// Per true vertex, the luma (0–255) of the photograph at it in each true view that sees it,
+// brightest first: a view that sees a vertex only in deep shadow shows noise there, and
+// multi-view stereo cannot match noise. Empty lists when the photographs cannot be read.
+std::vector<std::vector<double>> lumaInViews(const Eigen::MatrixX3d& V, const std::vector<reconstruct::Camera>& cameras,
+                                             const reconstruct::Visibility& visibility, const fs::path& images) {
+  std::vector<std::vector<double>> luma(std::size_t(V.rows()));
+  for (std::size_t c = 0; c < cameras.size(); ++c) {
+    auto in = OIIO::ImageInput::open((images / cameras[c].imageName).string());
+    if (!in) continue;
+    const OIIO::ImageSpec spec = in->spec();
+    std::vector<std::uint8_t> rgb(std::size_t(spec.width) * spec.height * 3);
+    if (spec.nchannels < 3 || !in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, rgb.data())) continue;
+    for (Eigen::Index v = 0; v < V.rows(); ++v) {
+      if (!visibility.sees(c, v)) continue;
+      bool front = false;
+      const Eigen::Vector2d px = cameras[c].project(V.row(v).transpose(), &front);
+      const int x = int(std::lround(px.x())), y = int(std::lround(px.y()));
+      if (!front || x < 0 || y < 0 || x >= spec.width || y >= spec.height) continue;
+      luma[std::size_t(v)].push_back(255.0 * grey(&rgb[(std::size_t(y) * spec.width + x) * 3]));
+    }
+  }
+  for (auto& l : luma) std::sort(l.begin(), l.end(), std::greater<>());
+  return luma;
+}
+
+// Where the true sheet lies over itself (the crumpled preset's fold): per vertex 1 when another
+// part of the sheet is more than 2 mm above it in its 2 mm column (hidden from straight above,
+// under the flap), 2 when another part is more than 2 mm below it (the flap), else 0.
+std::vector<char> overlapClasses(const Eigen::MatrixX3d& V) {
+  const double cell = 2.0, gap = 2.0;
+  std::unordered_map<std::int64_t, std::pair<double, double>> range;  // column → min z, max z
+  const auto key = [&](const Eigen::Vector3d& p) {
+    return (std::int64_t(std::floor(p.x() / cell)) + (1 << 20)) << 22 | (std::int64_t(std::floor(p.y() / cell)) + (1 << 20));
+  };
+  for (Eigen::Index v = 0; v < V.rows(); ++v) {
+    auto [it, fresh] = range.try_emplace(key(V.row(v).transpose()), V(v, 2), V(v, 2));
+    if (!fresh) it->second = {std::min(it->second.first, V(v, 2)), std::max(it->second.second, V(v, 2))};
+  }
+  std::vector<char> kind(std::size_t(V.rows()), 0);
+  for (Eigen::Index v = 0; v < V.rows(); ++v) {
+    const auto& [low, high] = range.at(key(V.row(v).transpose()));
+    kind[std::size_t(v)] = high > V(v, 2) + gap ? 1 : low < V(v, 2) - gap ? 2 : 0;
+  }
+  return kind;
+}
+
 // The true sheet on its page (flat_x, flat_y; 2 px/mm): parchment grey, red where a face's
-// vertices are all farther than 1 mm from the result.
-Status writeMissedMap(const fs::path& path, const mesh::TriangleMesh& sheet, const std::vector<bool>& missed) {
+// vertices are all farther than 1 mm from the result, dark red where the dense cloud has a
+// point within 1 mm of them all (meshing or clean-up lost it); tinted blue under the fold's
+// flap and green on it (overlapClasses).
+Status writeMissedMap(const fs::path& path, const mesh::TriangleMesh& sheet, const std::vector<bool>& missed,
+                      const std::vector<bool>& inCloud, const std::vector<char>& overlap) {
   const Eigen::VectorXd &fx = sheet.vertexScalars.at("flat_x"), &fy = sheet.vertexScalars.at("flat_y");
   const double ppm = 2.0;
   const int w = int(std::ceil(fx.maxCoeff() * ppm)) + 2, h = int(std::ceil(fy.maxCoeff() * ppm)) + 2;
@@ -233,7 +284,12 @@ Status writeMissedMap(const fs::path& path, const mesh::TriangleMesh& sheet, con
       p[k] = Eigen::Vector2d(fx(sheet.F(f, k)), fy(sheet.F(f, k))) * ppm;
       all = all && missed[std::size_t(sheet.F(f, k))];
     }
-    const std::uint8_t colour[3] = {std::uint8_t(all ? 220 : 170), std::uint8_t(all ? 30 : 170), std::uint8_t(all ? 30 : 170)};
+    const int kind = overlap[std::size_t(sheet.F(f, 0))];
+    bool cloud = all;
+    for (int k = 0; k < 3; ++k) cloud = cloud && inCloud[std::size_t(sheet.F(f, k))];
+    std::uint8_t colour[3] = {std::uint8_t(cloud ? 120 : all ? 220 : 170), std::uint8_t(all ? 30 : 170), std::uint8_t(all ? 30 : 170)};
+    if (kind == 1) colour[2] = std::uint8_t(colour[2] + 80);
+    if (kind == 2) colour[1] = std::uint8_t(colour[1] + 80);
     const double det = (p[1] - p[0]).x() * (p[2] - p[0]).y() - (p[2] - p[0]).x() * (p[1] - p[0]).y();
     if (std::abs(det) < 1e-12) continue;
     const int x0 = std::max(0, int(std::min({p[0].x(), p[1].x(), p[2].x()}))), x1 = std::min(w - 1, int(std::max({p[0].x(), p[1].x(), p[2].x()})) + 1);
@@ -401,7 +457,7 @@ int main(int argc, char** argv) {
   // and how near the true outline it is (burnt edges go with the table's trim).
   auto trueSeen = reconstruct::seeSheet(trueSheet->V, trueSheet->F, truth->cameras, {}, JobContext::none());
   if (trueSeen) {
-    std::vector<bool> missedVertex(std::size_t(trueSheet->V.rows()));
+    std::vector<bool> missedVertex(std::size_t(trueSheet->V.rows())), cloudNear(missedVertex.size());
     std::vector<double> missedGap;  // their distance to the result, mm (10: none within 10 mm)
     std::vector<int> outline;
     for (const auto& loop : mesh::boundaryLoops(trueSheet->F, int(trueSheet->V.rows()))) {
@@ -459,6 +515,7 @@ int main(int argc, char** argv) {
             }
         if (!found) continue;
         inCloud += areas(v);
+        cloudNear[std::size_t(v)] = true;
         foundLuma.push_back(luma);
         foundHeight.push_back(p.z());
       }
@@ -477,6 +534,30 @@ int main(int argc, char** argv) {
                     median(foundLuma), 100.0 * double(darker) / double(foundLuma.size()), dark, median(foundHeight));
       }
     }
+    // The missed area by where the sheet lies over itself: how much of it the dense cloud has,
+    // and how bright the second-brightest view that sees it is (stereo needs two views).
+    const std::vector<char> kind = overlapClasses(trueSheet->V);
+    {
+      const auto luma = lumaInViews(trueSheet->V, truth->cameras, trueSeen->visibility, folio / "images");
+      double part[3] = {0, 0, 0}, missedPart[3] = {0, 0, 0}, cloudPart[3] = {0, 0, 0};
+      std::vector<double> second[3];
+      for (Eigen::Index v = 0; v < trueSheet->V.rows(); ++v) {
+        const int k = kind[std::size_t(v)];
+        part[k] += areas(v);
+        if (!missedVertex[std::size_t(v)]) continue;
+        missedPart[k] += areas(v);
+        if (cloudNear[std::size_t(v)]) cloudPart[k] += areas(v);
+        const auto& l = luma[std::size_t(v)];
+        second[k].push_back(l.size() >= 2 ? l[1] : 0.0);
+      }
+      for (int k : {1, 2, 0}) {
+        std::printf("%s: %.1f %% of the sheet, %.1f %% of it farther than 1 mm (%.1f %% of that has a dense point within "
+                    "1 mm; the second-brightest view that sees it: luma median %.0f, 10th percentile %.0f)\n",
+                    k == 1 ? "under the fold's flap (hidden from above)" : k == 2 ? "the flap" : "the rest", 100.0 * part[k] / area,
+                    100.0 * missedPart[k] / std::max(part[k], 1e-12), 100.0 * cloudPart[k] / std::max(missedPart[k], 1e-12),
+                    reconstruct::test::quantile(second[k], 0.5), reconstruct::test::quantile(second[k], 0.1));
+      }
+    }
     std::printf("true sheet area seen by >= 2 true cameras: %.1f %%, of it within 1 mm of the result: %.1f %%\n",
                 100.0 * seenTwice / area, 100.0 * seenTwiceWithin / std::max(seenTwice, 1e-12));
     std::printf("area farther than 1 mm (%.1f %% of the sheet): %.1f %% seen by >= 2 true cameras, %.1f %% by one, "
@@ -487,8 +568,9 @@ int main(int argc, char** argv) {
                 100.0 * missedNearEdge / std::max(missed, 1e-12), reconstruct::test::quantile(missedGap, 0.5),
                 reconstruct::test::quantile(missedGap, 0.9));
     if (argc > 3 && trueSheet->vertexScalars.count("flat_x") != 0) {
-      if (auto s = writeMissedMap(argv[3], *trueSheet, missedVertex); !s) std::fprintf(stderr, "%s\n", s.error().message.c_str());
-      else std::printf("missed area on the page: %s (red: farther than 1 mm from the result)\n", argv[3]);
+      if (auto s = writeMissedMap(argv[3], *trueSheet, missedVertex, cloudNear, kind); !s) std::fprintf(stderr, "%s\n", s.error().message.c_str());
+      else std::printf("missed area on the page: %s (red: farther than 1 mm from the result, dark red: the dense cloud has it; "
+                          "blue tint: under the fold's flap, green: the flap)\n", argv[3]);
     }
   }
 
