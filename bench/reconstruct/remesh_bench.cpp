@@ -2,7 +2,7 @@
 // clean-up options can be compared on one cloud (COLMAP and the dense step vary from run to
 // run). Writes OUT_DIR/mesh/{surface,sheet}.ply and copies the run's sparse/ and dense/, so
 // that bench_reconstruct_eval OUT_DIR FOLIO_DIR measures the result.
-// Usage: bench_remesh RUN_DIR OUT_DIR [--max-gap-area SPACINGS2]
+// Usage: bench_remesh RUN_DIR OUT_DIR [--max-gap-area SPACINGS2] [--dark-luma L] [--table-tolerance EDGES]
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -27,12 +27,20 @@ int fail(const std::string& what) {
 
 int main(int argc, char** argv) {
   recto::keepFreedMemoryForReuse();
-  if (argc != 3 && !(argc == 5 && std::string(argv[3]) == "--max-gap-area")) {
-    return fail("usage: bench_remesh RUN_DIR OUT_DIR [--max-gap-area SPACINGS2]");
-  }
+  const char* usage = "usage: bench_remesh RUN_DIR OUT_DIR [--max-gap-area SPACINGS2] [--dark-luma L] [--table-tolerance EDGES]";
+  if (argc < 3 || argc % 2 == 0) return fail(usage);
   const fs::path run = argv[1], out = argv[2];
   reconstruct::SurfaceMeshOptions options;
-  if (argc == 5) options.trim.maxGapAreaSpacings = std::atof(argv[4]);
+  reconstruct::SheetCleanupOptions cleanup;
+  for (int i = 3; i + 1 < argc; i += 2) {
+    const std::string a = argv[i];
+    const double value = std::atof(argv[i + 1]);
+    if (a == "--max-gap-area") options.trim.maxGapAreaSpacings = value;
+    else if (a == "--dark-luma") cleanup.table.darkLuma = value;
+    else if (a == "--table-tolerance") cleanup.table.toleranceEdges = value;
+    else return fail(usage);
+  }
+  if (auto s = cleanup.Check(); !s) return fail(s.error().message);
   if (auto s = options.Check(); !s) return fail(s.error().message);
   if (fs::exists(out)) return fail(out.string() + " exists; give a new folder");
   auto cloud = mesh::readPly(run / "dense" / "fused.ply");
@@ -47,15 +55,16 @@ int main(int argc, char** argv) {
   auto surface = reconstruct::meshPointCloud(*cloud, out / "mesh" / "poisson", options);
   if (!surface) return fail(surface.error().message);
   // The checker's corners are not in the run folder: the card, off the sheet, goes as a stray piece.
-  auto cleaned = reconstruct::cleanUpSheet(surface->mesh, {});
+  auto cleaned = reconstruct::cleanUpSheet(surface->mesh, cleanup);
   if (!cleaned) return fail(cleaned.error().message);
   const auto& r = cleaned->report;
   std::printf("max gap area %.0f spacings², point spacing %.4f\n", options.trim.maxGapAreaSpacings, surface->pointSpacing);
   std::printf("Poisson %lld faces, %lld after the trim, %.1f s\n", static_cast<long long>(surface->poissonFaces),
               static_cast<long long>(surface->mesh.F.rows()), surface->seconds);
-  std::printf("clean-up: %lld table faces, %d stray pieces (%lld faces), holes %d filled, %d kept; sheet %lld triangles\n",
-              static_cast<long long>(r.tableFaces), r.strayComponents, static_cast<long long>(r.strayFaces), r.holesFilled,
-              r.holesKept, static_cast<long long>(cleaned->sheet.F.rows()));
+  std::printf("clean-up: %lld table faces, %d stray pieces (%lld faces, the largest %.0f against the sheet's %.0f units²), "
+              "holes %d filled, %d kept; sheet %lld triangles\n",
+              static_cast<long long>(r.tableFaces), r.strayComponents, static_cast<long long>(r.strayFaces),
+              r.largestStrayArea, r.sheetArea, r.holesFilled, r.holesKept, static_cast<long long>(cleaned->sheet.F.rows()));
   if (auto s = mesh::writePly(out / "mesh" / "surface.ply", surface->mesh); !s) return fail(s.error().message);
   if (auto s = mesh::writePly(out / "mesh" / "sheet.ply", cleaned->sheet); !s) return fail(s.error().message);
   std::printf("wrote %s\n", (out / "mesh" / "sheet.ply").string().c_str());

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <iostream>
 #include <random>
+#include <tuple>
 #include <unordered_map>
 
 #include <Eigen/Geometry>
@@ -17,6 +18,7 @@
 #include "recto/reconstruct/surface_mesher.h"
 #include "recto/synth/damage.h"
 #include "recto/synth/sheet_mesh.h"
+#include "plane_scene.h"
 #include "test_support.h"
 
 namespace recto::reconstruct {
@@ -289,6 +291,30 @@ TEST(SheetCleanup, SplitsBowTiesAndCutsAHandle) {
   EXPECT_EQ(r->report.topology.components, 1);
   o.cutHandles = false;
   EXPECT_FALSE(cleanUpSheet(torus, o).isOk());
+}
+
+TEST(SheetCleanup, ReportsTheAreaOfTheLargestPieceItDrops) {
+  // A 40 × 40 mm sheet, a 20 × 20 mm flap not joined to it (10 mm above, off to the side) and a
+  // 10 × 10 mm scrap, all bright: the sheet stays, and the report gives both areas exactly.
+  mesh::TriangleMesh all = test::planeGrid(20, 40.0);
+  for (const auto& [size, z, x0] : {std::tuple{20.0, 10.0, 50.0}, std::tuple{10.0, 0.0, -20.0}}) {
+    const mesh::TriangleMesh piece = test::planeGrid(10, size, z, x0);
+    const auto offset = int(all.V.rows());
+    all.V.conservativeResize(all.V.rows() + piece.V.rows(), 3);
+    all.V.bottomRows(piece.V.rows()) = piece.V;
+    all.F.conservativeResize(all.F.rows() + piece.F.rows(), 3);
+    all.F.bottomRows(piece.F.rows()) = piece.F.array() + offset;
+  }
+  all.N = mesh::vertexNormals(all.V, all.F);
+  all.C.setConstant(all.V.rows(), 3, std::uint8_t(200));
+  SheetCleanupOptions o;
+  o.targetTriangles = 0;
+  auto r = cleanUpSheet(all, o);
+  ASSERT_TRUE(r.isOk()) << r.error().message;
+  EXPECT_EQ(r->report.strayComponents, 2);
+  EXPECT_NEAR(r->report.sheetArea, 1600.0, 1e-9);
+  EXPECT_NEAR(r->report.largestStrayArea, 400.0, 1e-9);
+  EXPECT_NEAR(mesh::faceAreas(r->sheet.V, r->sheet.F).sum(), 1600.0, 1e-9);
 }
 
 TEST(SheetCleanup, BadInputIsAClearError) {

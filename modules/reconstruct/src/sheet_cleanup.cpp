@@ -424,6 +424,10 @@ Result<SheetCleanupResult> cleanUpSheet(const mesh::TriangleMesh& surface, const
     std::vector<double> compArea(std::size_t(count), 0.0);
     for (Eigen::Index f = 0; f < m.F.rows(); ++f) compArea[std::size_t(comp[std::size_t(f)])] += area(f);
     const int sheet = int(std::max_element(compArea.begin(), compArea.end()) - compArea.begin());
+    report.sheetArea = compArea[std::size_t(sheet)];
+    for (int c = 0; c < count; ++c) {
+      if (c != sheet) report.largestStrayArea = std::max(report.largestStrayArea, compArea[std::size_t(c)]);
+    }
     std::vector<char> remove(std::size_t(m.F.rows()), 0);
     for (Eigen::Index f = 0; f < m.F.rows(); ++f) remove[std::size_t(f)] = comp[std::size_t(f)] != sheet;
     report.strayComponents = count - 1;
