@@ -58,6 +58,7 @@ void printSummary(const reconstruct::ReconstructionReport& r, const std::filesys
             << " dense points, " << r.triangles << " triangles; scale " << r.scale.mmPerUnit << " mm/unit ("
             << r.scale.method << ", ±" << r.scale.relativeUncertainty * 100 << " %); " << total << " s\n"
             << "textured sheet: " << (folder / "texture" / "folio.obj").string() << "\n";
+  for (const std::string& notice : r.notices) std::cout << "note: " << notice << "\n";
 }
 
 int reconstructCommand(const Args& args) {

@@ -72,6 +72,7 @@ std::string stepMessage(const reconstruct::ReconstructionReport& report, const s
     out << report.densePoints << " dense points";
   } else if (step == "clean") {
     out << report.triangles << " triangles";
+    for (const std::string& notice : report.notices) out << "; " << notice;
   } else if (step == "texture") {
     out << report.atlasWidth << "×" << report.atlasHeight << " atlas";
   }

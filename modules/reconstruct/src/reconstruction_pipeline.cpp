@@ -82,6 +82,7 @@ std::string ReconstructionReport::json() const {
       {"seconds", steps},
       {"total_seconds", total},
       {"outputs", outputHashes},
+      {"notices", notices},
   };
   return j.dump(2) + "\n";
 }
@@ -242,9 +243,10 @@ Result<ReconstructionReport> reconstructInto(const fs::path& imageFolder, const 
     char size[64];
     std::snprintf(size, sizeof size, "%.0f mm² (%.1f %% of the sheet)", c.largestStrayArea,
                   100 * c.largestStrayArea / c.sheetArea);
-    log::warning("reconstruct", std::string("clean-up: a piece of ") + size +
-                                    " is not joined to the sheet and was left out; if it is a fold's flap, close-ups "
-                                    "of the fold's bend would join it");
+    report.notices.push_back(std::string("clean-up: a piece of ") + size +
+                             " is not joined to the sheet and was left out; if it is a fold's flap, close-ups of "
+                             "the fold's bend would join it");
+    log::warning("reconstruct", report.notices.back());
   }
   mesh::TriangleMesh sheet = std::move(cleaned->sheet);
   mesh::TriangleMesh poisson = std::move(surface->mesh);

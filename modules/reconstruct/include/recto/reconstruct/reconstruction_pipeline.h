@@ -73,6 +73,8 @@ struct ReconstructionReport {
   double texelsPerMm = 0.0;
   std::vector<std::pair<std::string, double>> stepSeconds;  ///< in pipeline order
   std::map<std::string, std::string> outputHashes;          ///< relative path → SHA-256
+  /// What the user should know of the result, a line each (e.g. a large piece left out).
+  std::vector<std::string> notices;
   std::string json() const;                                  ///< the report.json text
 };
 
