@@ -248,7 +248,8 @@ std::vector<std::vector<double>> lumaInViews(const Eigen::MatrixX3d& V, const st
 
 // Where the true sheet lies over itself (the crumpled preset's fold): per vertex 1 when another
 // part of the sheet is more than 2 mm above it in its 2 mm column (hidden from straight above,
-// under the flap), 2 when another part is more than 2 mm below it (the flap), else 0.
+// under the flap), 2 when another part is more than 2 mm below it (the flap), else 0. Any
+// vertex in the column counts, so the steep bend of the fold itself is split between the two.
 std::vector<char> overlapClasses(const Eigen::MatrixX3d& V) {
   const double cell = 2.0, gap = 2.0;
   std::unordered_map<std::int64_t, std::pair<double, double>> range;  // column → min z, max z
@@ -535,7 +536,8 @@ int main(int argc, char** argv) {
       }
     }
     // The missed area by where the sheet lies over itself: how much of it the dense cloud has,
-    // and how bright the second-brightest view that sees it is (stereo needs two views).
+    // and how bright the second-brightest view that sees it is (stereo needs two views; 0 when
+    // fewer than two see it or their photographs cannot be read).
     const std::vector<char> kind = overlapClasses(trueSheet->V);
     {
       const auto luma = lumaInViews(trueSheet->V, truth->cameras, trueSeen->visibility, folio / "images");
@@ -552,7 +554,7 @@ int main(int argc, char** argv) {
       }
       for (int k : {1, 2, 0}) {
         std::printf("%s: %.1f %% of the sheet, %.1f %% of it farther than 1 mm (%.1f %% of that has a dense point within "
-                    "1 mm; the second-brightest view that sees it: luma median %.0f, 10th percentile %.0f)\n",
+                    "1 mm; the second-brightest view that sees its front: luma median %.0f, 10th percentile %.0f)\n",
                     k == 1 ? "under the fold's flap (hidden from above)" : k == 2 ? "the flap" : "the rest", 100.0 * part[k] / area,
                     100.0 * missedPart[k] / std::max(part[k], 1e-12), 100.0 * cloudPart[k] / std::max(missedPart[k], 1e-12),
                     reconstruct::test::quantile(second[k], 0.5), reconstruct::test::quantile(second[k], 0.1));

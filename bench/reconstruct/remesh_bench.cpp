@@ -34,7 +34,9 @@ int main(int argc, char** argv) {
   reconstruct::SheetCleanupOptions cleanup;
   for (int i = 3; i + 1 < argc; i += 2) {
     const std::string a = argv[i];
-    const double value = std::atof(argv[i + 1]);
+    char* end = nullptr;
+    const double value = std::strtod(argv[i + 1], &end);
+    if (end == argv[i + 1] || *end != '\0') return fail(a + " needs a number, not " + argv[i + 1]);
     if (a == "--max-gap-area") options.trim.maxGapAreaSpacings = value;
     else if (a == "--dark-luma") cleanup.table.darkLuma = value;
     else if (a == "--table-tolerance") cleanup.table.toleranceEdges = value;

@@ -297,7 +297,7 @@ TEST(SheetCleanup, ReportsTheAreaOfTheLargestPieceItDrops) {
   // A 40 × 40 mm sheet, a 20 × 20 mm flap not joined to it (10 mm above, off to the side) and a
   // 10 × 10 mm scrap, all bright: the sheet stays, and the report gives both areas exactly.
   mesh::TriangleMesh all = test::planeGrid(20, 40.0);
-  for (const auto& [size, z, x0] : {std::tuple{20.0, 10.0, 50.0}, std::tuple{10.0, 0.0, -20.0}}) {
+  for (const auto& [size, z, x0] : {std::tuple{10.0, 0.0, -20.0}, std::tuple{20.0, 10.0, 50.0}}) {
     const mesh::TriangleMesh piece = test::planeGrid(10, size, z, x0);
     const auto offset = int(all.V.rows());
     all.V.conservativeResize(all.V.rows() + piece.V.rows(), 3);
@@ -315,6 +315,20 @@ TEST(SheetCleanup, ReportsTheAreaOfTheLargestPieceItDrops) {
   EXPECT_NEAR(r->report.sheetArea, 1600.0, 1e-9);
   EXPECT_NEAR(r->report.largestStrayArea, 400.0, 1e-9);
   EXPECT_NEAR(mesh::faceAreas(r->sheet.V, r->sheet.F).sum(), 1600.0, 1e-9);
+  // 25 % of the sheet: a notice, which without a table and checker corners may be either.
+  const std::string notice = strayPieceNotice(r->report, o, "mm");
+  EXPECT_NE(notice.find("400 mm² (25.0 % of the sheet)"), std::string::npos) << notice;
+  EXPECT_NE(notice.find("colour checker"), std::string::npos) << notice;
+  // With both found, the piece is parchment: the notice says which close-ups would join it.
+  SheetCleanupReport found = r->report;
+  found.table.inliers = 1000;
+  SheetCleanupOptions withCorners = o;
+  withCorners.checkerCorners = {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(1, 1, 0),
+                                Eigen::Vector3d(0, 1, 0)};
+  EXPECT_NE(strayPieceNotice(found, withCorners, "mm").find("fold's bend"), std::string::npos);
+  // Under the share, nothing to say.
+  withCorners.noticeStrayShare = 0.3;
+  EXPECT_EQ(strayPieceNotice(found, withCorners, "mm"), "");
 }
 
 TEST(SheetCleanup, BadInputIsAClearError) {

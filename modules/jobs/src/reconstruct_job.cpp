@@ -72,7 +72,7 @@ std::string stepMessage(const reconstruct::ReconstructionReport& report, const s
     out << report.densePoints << " dense points";
   } else if (step == "clean") {
     out << report.triangles << " triangles";
-    for (const std::string& notice : report.notices) out << "; " << notice;
+    for (const std::string& notice : report.notices) out << "; " << notice;  // only the clean-up gives notices
   } else if (step == "texture") {
     out << report.atlasWidth << "×" << report.atlasHeight << " atlas";
   }

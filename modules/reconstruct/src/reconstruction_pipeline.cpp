@@ -3,7 +3,6 @@
 #include <nlohmann/json.hpp>
 
 #include <chrono>
-#include <cstdio>
 
 #include "recto/core/durable_file.h"
 #include "recto/core/log.h"
@@ -72,8 +71,8 @@ std::string ReconstructionReport::json() const {
        {{"table_faces", cleanup.tableFaces},
         {"checker_faces", cleanup.checkerFaces},
         {"stray_components", cleanup.strayComponents},
-        {"sheet_area_mm2", cleanup.sheetArea},
-        {"largest_stray_area_mm2", cleanup.largestStrayArea},
+        {"sheet_area", cleanup.sheetArea},  // the frame's unit squared, before holes are filled
+        {"largest_stray_area", cleanup.largestStrayArea},
         {"holes_filled", cleanup.holesFilled},
         {"holes_kept", cleanup.holesKept},
         {"handles_cut", cleanup.handlesCut},
@@ -90,9 +89,6 @@ std::string ReconstructionReport::json() const {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-// Dropped pieces above this share of the sheet's area are reported as a warning.
-constexpr double kStrayWarningShare = 0.01;
 
 double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
@@ -237,16 +233,11 @@ Result<ReconstructionReport> reconstructInto(const fs::path& imageFolder, const 
   auto cleaned = cleanUpSheet(surface->mesh, cleanupOptions, context.slice(0.75, 0.8));
   if (!cleaned) return cleaned.error();
   report.cleanup = cleaned->report;
-  // A dropped piece this large is parchment the photographs do not join to the sheet; say so,
-  // since the photographer can still take the close-ups that would join it.
-  if (const auto& c = cleaned->report; c.largestStrayArea > kStrayWarningShare * c.sheetArea) {
-    char size[64];
-    std::snprintf(size, sizeof size, "%.0f mm² (%.1f %% of the sheet)", c.largestStrayArea,
-                  100 * c.largestStrayArea / c.sheetArea);
-    report.notices.push_back(std::string("clean-up: a piece of ") + size +
-                             " is not joined to the sheet and was left out; if it is a fold's flap, close-ups of "
-                             "the fold's bend would join it");
-    log::warning("reconstruct", report.notices.back());
+  // Told to the photographer, who can still take the close-ups that would join the piece.
+  if (std::string notice = strayPieceNotice(cleaned->report, cleanupOptions, scale->method == "none" ? "unit" : "mm");
+      !notice.empty()) {
+    log::warning("reconstruct", notice);
+    report.notices.push_back(std::move(notice));
   }
   mesh::TriangleMesh sheet = std::move(cleaned->sheet);
   mesh::TriangleMesh poisson = std::move(surface->mesh);

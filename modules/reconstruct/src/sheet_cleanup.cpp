@@ -1,6 +1,7 @@
 #include "recto/reconstruct/sheet_cleanup.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <deque>
 #include <limits>
@@ -203,7 +204,21 @@ Status SheetCleanupOptions::Check() const {
     return Error{ErrorCode::BadInput, "SheetCleanupOptions.targetTriangles must be 0 or at least 100"};
   }
   if (remeshIterations < 1) return Error{ErrorCode::BadInput, "SheetCleanupOptions.remeshIterations must be at least 1"};
+  if (!(noticeStrayShare >= 0 && noticeStrayShare <= 1)) {
+    return Error{ErrorCode::BadInput, "SheetCleanupOptions.noticeStrayShare must be in [0, 1]"};
+  }
   return {};
+}
+
+std::string strayPieceNotice(const SheetCleanupReport& report, const SheetCleanupOptions& options, const std::string& unit) {
+  if (!(report.sheetArea > 0) || !(report.largestStrayArea > options.noticeStrayShare * report.sheetArea)) return {};
+  char size[96];
+  std::snprintf(size, sizeof size, "%.0f %s² (%.1f %% of the sheet)", report.largestStrayArea, unit.c_str(),
+                100 * report.largestStrayArea / report.sheetArea);
+  const bool onlyParchment = report.table.inliers > 0 && options.checkerCorners.size() == 4;
+  return std::string("clean-up: a piece of ") + size + " is not joined to the sheet and was left out; " +
+         (onlyParchment ? "if it is a fold's flap, close-ups of the fold's bend would join it"
+                        : "it may be the colour checker or the table, or a fold's flap whose bend no photograph shows");
 }
 
 SplitMesh splitAlongEdges(const Eigen::MatrixX3i& F, int vertexCount, const std::vector<Eigen::Vector2i>& cutEdges) {
@@ -413,6 +428,8 @@ Result<SheetCleanupResult> cleanUpSheet(const mesh::TriangleMesh& surface, const
       report.nonManifoldFaces = dropFaces(remove);
     }
   }
+
+  if (m.F.rows() == 0) return Error{ErrorCode::BadInput, "no manifold part of the surface is left"};
 
   // 4. Bow-tie vertices split, then the largest component (by area) is the sheet.
   report.bowTieVertices = int(mesh::nonManifoldVertices(m.F, int(m.V.rows())).size());

@@ -10,7 +10,8 @@
 ///   mesh/surface.ply   the trimmed Poisson surface;  mesh/sheet.ply  the cleaned sheet
 ///   texture/           folio.obj, folio.mtl, folio.png (atlas), folio.ply (vertex colours)
 ///   provenance/        views.ply: per vertex its blended cameras (COLMAP image ids) and weights
-///   report.json        counts, reprojection error, scale and its uncertainty, step timings, hashes
+///   report.json        counts, reprojection error, scale and its uncertainty, step timings, hashes,
+///                      notices for the user
 ///   log/               COLMAP's logs
 #include <filesystem>
 #include <map>

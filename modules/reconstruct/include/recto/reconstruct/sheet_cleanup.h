@@ -8,6 +8,7 @@
 /// Lengths are in multiples of the input mesh's median edge length h, so the clean-up works
 /// before the metric scale is known (model units) as well as after (millimetres).
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -59,6 +60,9 @@ struct SheetCleanupOptions {
   /// Triangles of the remeshed sheet (default 50,000; 0: no remeshing), and remeshing passes.
   int targetTriangles = 50000;
   int remeshIterations = 3;
+  /// A dropped piece larger than this share of the sheet's area is worth a notice to the user
+  /// (default 0.01; see strayPieceNotice).
+  double noticeStrayShare = 0.01;
   [[nodiscard]] Status Check() const;
 };
 
@@ -87,6 +91,13 @@ struct SheetCleanupResult {
   mesh::TriangleMesh sheet;  ///< V, F and N (no colours: texturing re-projects the photographs)
   SheetCleanupReport report;
 };
+
+/// The line to tell the user when cleanUpSheet dropped a piece larger than
+/// options.noticeStrayShare of the sheet, else empty. `unit` names the mesh's length unit
+/// ("mm"). When the table was found and the checker went by its corners, such a piece is
+/// parchment the photographs do not join to the sheet (a fold's flap whose bend no view shows),
+/// and the line says which close-ups would join it; otherwise it may also be the checker card.
+std::string strayPieceNotice(const SheetCleanupReport& report, const SheetCleanupOptions& options, const std::string& unit);
 
 /// RANSAC plane through the dark vertices (all vertices without colours), refined by least
 /// squares on the inliers and oriented along their normals. `h` is the edge length that
