@@ -1,8 +1,8 @@
 #include "recto/reconstruct/sheet_cleanup.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <deque>
 #include <limits>
 #include <numeric>

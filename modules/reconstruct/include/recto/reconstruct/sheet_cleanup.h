@@ -96,7 +96,8 @@ struct SheetCleanupResult {
 /// options.noticeStrayShare of the sheet, else empty. `unit` names the mesh's length unit
 /// ("mm"). When the table was found and the checker went by its corners, such a piece is
 /// parchment the photographs do not join to the sheet (a fold's flap whose bend no view shows),
-/// and the line says which close-ups would join it; otherwise it may also be the checker card.
+/// and the line says which close-ups would join it; otherwise it may also be the checker card
+/// or the table.
 std::string strayPieceNotice(const SheetCleanupReport& report, const SheetCleanupOptions& options, const std::string& unit);
 
 /// RANSAC plane through the dark vertices (all vertices without colours), refined by least
