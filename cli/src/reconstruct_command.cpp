@@ -38,6 +38,11 @@ Result<reconstruct::ReconstructionOptions> reconstructionOptions(const Args& arg
   if (!patch) return patch.error();
   options.checker.grid.patchMm = *patch;
   options.requireScale = !args.flag("allow-unscaled");
+  if (auto model = args.value("camera-model")) {
+    auto parsed = reconstruct::cameraModelFromName(*model);
+    if (!parsed) return Error{ErrorCode::BadInput, "--camera-model: " + parsed.error().message};
+    options.sfm.cameraModel = *parsed;
+  }
   options.sfm.keepExifFocalLength = args.flag("keep-exif-focal");
   options.sfm.rescueUnregistered = !args.flag("no-rescue");
   if (auto s = options.Check(); !s) return s.error();
@@ -117,6 +122,7 @@ std::vector<Command> reconstructCommands() {
         {"checker-pitch", true, "MM: centre-to-centre distance of the colour checker's patches (default 18)"},
         {"checker-patch", true, "MM: side of one patch of the colour checker (default 16)"},
         {"allow-unscaled", false, "go on in model units when no colour checker is found"},
+        {"camera-model", true, "M: COLMAP camera model to fit: SIMPLE_RADIAL, RADIAL, OPENCV, PINHOLE or SIMPLE_PINHOLE (default SIMPLE_RADIAL)"},
         {"keep-exif-focal", false, "keep the EXIF focal lengths instead of refining them (default: refined)"},
         {"no-rescue", false, "leave out the photographs COLMAP's mapper cannot register (default: affine-feature rescue)"}},
        reconstructCommand},

@@ -55,6 +55,8 @@ TEST(Cli, BadInvocationsExitTwoWithOneLine) {
       {"import", "--book", (dir / "x").string(), "--side"},          // option without value
       {"reconstruct", "--images", dir.path().string(), "--out", (dir / "run").string(), "--checker-pitch", "18",
        "--checker-patch", "20"},                                     // patches larger than their pitch
+      {"reconstruct", "--images", dir.path().string(), "--out", (dir / "run").string(), "--camera-model",
+       "FISHEYE"},                                                   // a model Recto cannot undistort
   };
   for (const auto& args : bad) {
     auto r = test::runProcess(test::rectoCli(), args);

@@ -61,7 +61,7 @@ TEST(ColmapModel, TextRoundTrip) {
     c.translation = Eigen::Vector3d(i, -2.0 * i, 300);
     model.cameras.push_back(c);
   }
-  model.points.push_back({7, Eigen::Vector3d(1, 2, 3), {10, 20, 30}, 0.5, 0});
+  model.points.push_back({7, Eigen::Vector3d(1, 2, 3), {10, 20, 30}, 0.5, 0, {}});
   ASSERT_TRUE(writeColmapModelText(dir.path(), model).isOk());
   auto back = readColmapModel(dir.path());
   ASSERT_TRUE(back.isOk()) << back.error().message;

@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 #include <fstream>
 #include <map>
+#include <set>
 
 #include "recto/capture/image_probe.h"
 #include "recto/core/child_process.h"
@@ -118,7 +119,18 @@ TEST_F(ColmapSfm, KermitRegistersEveryImageAndMatchesTheReference) {
       EXPECT_NEAR(text->cameras[i].intrinsics.params[k], sfm->model.cameras[i].intrinsics.params[k], 1e-9);
     }
   }
-  EXPECT_EQ(text->points.size(), sfm->model.points.size());
+  ASSERT_EQ(text->points.size(), sfm->model.points.size());
+  // Both encodings give every point its track: the images that observe it, at least two.
+  std::set<int> imageIds;
+  for (const Camera& c : sfm->model.cameras) imageIds.insert(c.imageId);
+  std::map<std::int64_t, std::vector<int>> textTracks;
+  for (const SparsePoint& p : text->points) textTracks[p.id] = p.trackImageIds;
+  for (const SparsePoint& p : sfm->model.points) {
+    ASSERT_GE(p.trackImageIds.size(), 2u) << "point " << p.id;
+    EXPECT_EQ(int(p.trackImageIds.size()), p.trackLength);
+    for (int id : p.trackImageIds) EXPECT_TRUE(imageIds.count(id)) << "point " << p.id << " names image " << id;
+    EXPECT_EQ(textTracks[p.id], p.trackImageIds) << "point " << p.id;
+  }
 }
 
 // The focal-drift guard, made to act on every camera (a drift limit of 1e-6): each camera is

@@ -149,7 +149,11 @@ Result<std::vector<SparsePoint>> readPointsBinary(const fs::path& file) {
     const auto track = in.read<std::uint64_t>();
     if (!in.ok() || track > 1000000) return malformed(file, "truncated at point " + std::to_string(i));
     p.trackLength = int(track);
-    in.skip(track * 2 * sizeof(std::int32_t));
+    p.trackImageIds.reserve(std::size_t(track));
+    for (std::uint64_t k = 0; k < track; ++k) {
+      p.trackImageIds.push_back(int(in.read<std::uint32_t>()));
+      in.skip(sizeof(std::uint32_t));  // the index of the 2D point in that image
+    }
     points.push_back(p);
   }
   if (!in.ok()) return malformed(file, "truncated");
@@ -169,9 +173,8 @@ Result<std::vector<SparsePoint>> readPointsText(const fs::path& file) {
       return malformed(file, "bad point line: " + line);
     }
     p.colour << std::uint8_t(r), std::uint8_t(g), std::uint8_t(b);
-    int entries = 0;
-    for (long value; words >> value;) ++entries;
-    p.trackLength = entries / 2;
+    for (long imageId, pointIndex; words >> imageId >> pointIndex;) p.trackImageIds.push_back(int(imageId));
+    p.trackLength = int(p.trackImageIds.size());
     points.push_back(p);
   }
   return points;

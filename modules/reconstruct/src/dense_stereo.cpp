@@ -2,6 +2,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <string>
 
@@ -56,7 +57,8 @@ Result<DenseCloud> denseStereo(const SparseModel& model, const std::filesystem::
   DenseStats stats;
 
   auto start = std::chrono::steady_clock::now();
-  const std::vector<DenseViewPlan> plans = planDenseViews(model, options.neighbourViews, options.minTriangulationAngleDeg);
+  const std::vector<DenseViewPlan> plans = planDenseViews(model, options.neighbourViews, options.minTriangulationAngleDeg,
+                                                             std::max({1, options.bestViews, options.minConsistentViews}));
   bool anyPair = false;
   for (const DenseViewPlan& plan : plans) anyPair = anyPair || !plan.sources.empty();
   if (!anyPair) {

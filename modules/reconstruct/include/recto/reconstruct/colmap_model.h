@@ -18,6 +18,9 @@ struct SparsePoint {
   Eigen::Matrix<std::uint8_t, 3, 1> colour = Eigen::Matrix<std::uint8_t, 3, 1>::Zero();
   double error = 0.0;    ///< mean reprojection error, pixels
   int trackLength = 0;   ///< number of images observing it
+  /// COLMAP image ids of the images observing it (empty when the model file leaves out tracks,
+  /// as writeColmapModelText does).
+  std::vector<int> trackImageIds;
 };
 
 /// A sparse reconstruction: registered cameras and scene points.

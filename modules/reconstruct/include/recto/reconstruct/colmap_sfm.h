@@ -24,7 +24,10 @@ enum class MatcherKind {
 struct SfmOptions {
   /// The colmap executable (default "colmap", looked up in PATH).
   std::string colmapExecutable = "colmap";
-  /// Camera model to fit (default SIMPLE_RADIAL: one focal length and one radial term).
+  /// Camera model to fit (default SIMPLE_RADIAL: one focal length and one radial term). RADIAL
+  /// adds the second radial term that the synthetic lenses have, but on the crumpled set (seed 1)
+  /// it registered 19 of 24 photographs, without a better sheet (RMS 0.44 mm, 87.7 % within
+  /// 1 mm), so the simpler model stays the default.
   CameraModel cameraModel = CameraModel::SimpleRadial;
   /// One shared camera for all images (default false: a zoom lens changes the intrinsics).
   bool singleCamera = false;
