@@ -1,8 +1,11 @@
 // Runs denseStereo with the TRUE cameras of a synthetic folio (default: the set, 24
 // photographs at 1600 px) and reports per-stage times, point count, peak memory and accuracy
-// against the true sheet (median and 95th percentile distance, normals, coverage).
+// against the true sheet (median and 95th percentile distance, normals, coverage). With
+// --model, the cameras and sparse points are a run's sparse/ instead (in the run's frame, so
+// there is no accuracy report; bench_remesh and bench_reconstruct_eval measure the result), and
+// --tracks 0 leaves out the points' tracks, to compare the view choice with and without them.
 //   bench_dense FOLIO [--runs N] [--threads N] [--max-image-size PX] [--iterations N] [--min-consistent N]
-//               [--ply OUT.ply]
+//               [--cover-views N] [--model DIR] [--tracks 0|1] [--ply OUT.ply]
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -24,12 +27,14 @@ namespace fs = std::filesystem;
 int main(int argc, char** argv) {
   recto::keepFreedMemoryForReuse();  // as the product's mains do: timings match the tools
   if (argc < 2) {
-    std::fprintf(stderr, "usage: bench_dense FOLIO [--runs N] [--threads N] [--max-image-size PX] [--iterations N] [--min-consistent N] [--ply OUT]\n");
+    std::fprintf(stderr, "usage: bench_dense FOLIO [--runs N] [--threads N] [--max-image-size PX] [--iterations N] [--min-consistent N] [--cover-views N] [--model DIR] [--tracks 0|1] [--ply OUT]\n");
     return 2;
   }
   const fs::path folio = argv[1];
   int runs = 1;
   std::string ply;
+  fs::path modelFolder = folio / "truth";
+  bool tracks = true;
   recto::reconstruct::DenseOptions options;
   options.threads = 2;
   for (int i = 2; i + 1 < argc; i += 2) {
@@ -39,10 +44,17 @@ int main(int argc, char** argv) {
     else if (a == "--max-image-size") options.maxImageSize = std::atoi(argv[i + 1]);
     else if (a == "--iterations") options.iterations = std::atoi(argv[i + 1]);
     else if (a == "--min-consistent") options.minConsistentViews = std::atoi(argv[i + 1]);
+    else if (a == "--cover-views") options.coverViews = std::atoi(argv[i + 1]);
+    else if (a == "--model") modelFolder = argv[i + 1];
+    else if (a == "--tracks") tracks = std::atoi(argv[i + 1]) != 0;
     else if (a == "--ply") ply = argv[i + 1];
     else { std::fprintf(stderr, "bench_dense: unknown option %s\n", a.c_str()); return 2; }
   }
-  auto model = recto::reconstruct::readColmapModel(folio / "truth");
+  auto model = recto::reconstruct::readColmapModel(modelFolder);
+  const bool trueCameras = modelFolder == folio / "truth";
+  if (model && !tracks) {
+    for (auto& p : model->points) p.trackImageIds.clear();
+  }
   auto truth = recto::mesh::readPly(folio / "truth" / "mesh.ply");
   if (!model || !truth) {
     std::fprintf(stderr, "bench_dense: %s\n", (!model ? model.error() : truth.error()).message.c_str());
@@ -56,17 +68,19 @@ int main(int argc, char** argv) {
     if (!cloud) { std::fprintf(stderr, "bench_dense: %s\n", cloud.error().message.c_str()); return 1; }
     walls.push_back(wall);
     const auto& s = cloud->stats;
-    const auto a = recto::reconstruct::test::evaluateCloud(*cloud, truth->V, truth->F, model->cameras, 1 + options.minConsistentViews);
     std::printf("run %d: %.1f s wall (load %.1f s, stereo %.1f s, fusion %.1f s); %zu images at %dx%d, %d threads\n", r + 1, wall,
                 s.loadSeconds, s.stereoSeconds, s.fusionSeconds, model->cameras.size(), s.stereoWidth, s.stereoHeight,
                 options.threads);
     std::printf("  %lld depth pixels, %lld consistent, %lld fused points (voxel %.3f mm)\n",
                 static_cast<long long>(s.depthPixels), static_cast<long long>(s.consistentPixels),
                 static_cast<long long>(cloud->points.rows()), s.voxelSize);
+    if (trueCameras) {
+    const auto a = recto::reconstruct::test::evaluateCloud(*cloud, truth->V, truth->F, model->cameras, 1 + options.minConsistentViews);
     std::printf("  over the sheet: %d points, distance median %.3f mm, 95%% %.3f mm, within 1 mm %.1f%%; normals median %.1f deg, "
                 "within 15 deg %.1f%%;\n  coverage (point within 2 mm) %.1f%% of the sheet seen by >= %d cameras, %.1f%% of that seen by >= 2\n",
                 a.evaluated, a.medianDistance, a.p95Distance, 100 * a.within1mm, a.medianNormalDeg, 100 * a.normalsWithin15,
                 100 * a.coverage, 1 + options.minConsistentViews, 100 * a.coverageTwoViews);
+    }
     std::fflush(stdout);
     if (!ply.empty() && r == 0) {
       if (auto w = recto::reconstruct::writeDenseCloudPly(ply, *cloud); !w) std::fprintf(stderr, "bench_dense: %s\n", w.error().message.c_str());

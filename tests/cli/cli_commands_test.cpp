@@ -55,8 +55,6 @@ TEST(Cli, BadInvocationsExitTwoWithOneLine) {
       {"import", "--book", (dir / "x").string(), "--side"},          // option without value
       {"reconstruct", "--images", dir.path().string(), "--out", (dir / "run").string(), "--checker-pitch", "18",
        "--checker-patch", "20"},                                     // patches larger than their pitch
-      {"reconstruct", "--images", dir.path().string(), "--out", (dir / "run").string(), "--camera-model",
-       "FISHEYE"},                                                   // a model Recto cannot undistort
   };
   for (const auto& args : bad) {
     auto r = test::runProcess(test::rectoCli(), args);
@@ -64,6 +62,12 @@ TEST(Cli, BadInvocationsExitTwoWithOneLine) {
     EXPECT_EQ(lines(r.err), 1) << r.err;
     EXPECT_EQ(r.err.rfind("recto-cli: ", 0), 0u) << r.err;
   }
+  // A camera model Recto cannot undistort is named in the one line.
+  auto fisheye = test::runProcess(test::rectoCli(), {"reconstruct", "--images", dir.path().string(), "--out",
+                                                      (dir / "run").string(), "--camera-model", "FISHEYE"});
+  EXPECT_EQ(fisheye.exitCode, 2);
+  EXPECT_EQ(lines(fisheye.err), 1) << fisheye.err;
+  EXPECT_NE(fisheye.err.find("--camera-model: camera model FISHEYE is not supported"), std::string::npos) << fisheye.err;
 }
 
 TEST_F(CliTest, InfoAndListsInJson) {

@@ -61,6 +61,8 @@ TEST(ColmapModel, TextRoundTrip) {
     c.translation = Eigen::Vector3d(i, -2.0 * i, 300);
     model.cameras.push_back(c);
   }
+  model.cameras[0].observations = {{Eigen::Vector2d(10.5, 20.25), 7}, {Eigen::Vector2d(30, 40), -1}};
+  model.cameras[2].observations = {{Eigen::Vector2d(1, 2), 7}};
   model.points.push_back({7, Eigen::Vector3d(1, 2, 3), {10, 20, 30}, 0.5, 0, {}});
   ASSERT_TRUE(writeColmapModelText(dir.path(), model).isOk());
   auto back = readColmapModel(dir.path());
@@ -73,6 +75,20 @@ TEST(ColmapModel, TextRoundTrip) {
   }
   ASSERT_EQ(back->points.size(), 1u);
   EXPECT_EQ(back->points[0].colour(1), 20);
+  // The track comes from the images' observations.
+  EXPECT_EQ(back->points[0].trackImageIds, (std::vector<int>{1, 3}));
+  ASSERT_EQ(back->cameras[0].observations.size(), 2u);
+  EXPECT_EQ(back->cameras[0].observations[1].pointId, -1);
+  EXPECT_EQ(back->cameras[0].observations[0].pixel, Eigen::Vector2d(10.5, 20.25));
+  EXPECT_TRUE(back->cameras[1].observations.empty());
+  EXPECT_EQ(back->cameras[2].observations.size(), 1u);
+  // COLMAP's own text model: the track as (IMAGE_ID, POINT2D_IDX) pairs.
+  test::writeFile(dir / "points3D.txt", "# comment\n7 1 2 3 10 20 30 0.5 1 0 2 5 3 9\n");
+  back = readColmapModel(dir.path());
+  ASSERT_TRUE(back.isOk()) << back.error().message;
+  ASSERT_EQ(back->points.size(), 1u);
+  EXPECT_EQ(back->points[0].trackImageIds, (std::vector<int>{1, 2, 3}));
+  EXPECT_EQ(back->points[0].trackLength, 3);
 }
 
 TEST(ColmapModel, MissingAndMalformedModels) {

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <fstream>
 #include <map>
 #include <set>
@@ -130,6 +131,40 @@ TEST_F(ColmapSfm, KermitRegistersEveryImageAndMatchesTheReference) {
     EXPECT_EQ(int(p.trackImageIds.size()), p.trackLength);
     for (int id : p.trackImageIds) EXPECT_TRUE(imageIds.count(id)) << "point " << p.id << " names image " << id;
     EXPECT_EQ(textTracks[p.id], p.trackImageIds) << "point " << p.id;
+  }
+  for (std::size_t i = 0; i < text->cameras.size(); ++i) {
+    ASSERT_EQ(text->cameras[i].observations.size(), sfm->model.cameras[i].observations.size());
+  }
+
+  // The model Recto writes is one COLMAP reads back whole: observations and tracks.
+  ASSERT_TRUE(writeColmapModelText(dir / "recto", sfm->model).isOk());
+  convert.arguments = {"model_converter", "--input_path", (dir / "recto").string(), "--output_path",
+                       (dir / "recto-bin").string(), "--output_type", "BIN"};
+  fs::create_directories(dir / "recto-bin");
+  converted = runChildProcess(convert, nullptr, JobContext::none());
+  ASSERT_TRUE(converted.isOk() && converted->exitCode == 0);
+  auto again = readColmapModel(dir / "recto-bin");
+  ASSERT_TRUE(again.isOk()) << again.error().message;
+  ASSERT_EQ(again->cameras.size(), sfm->model.cameras.size());
+  std::size_t observed = 0;
+  for (std::size_t i = 0; i < again->cameras.size(); ++i) {
+    const auto& a = again->cameras[i].observations;
+    const auto& b = sfm->model.cameras[i].observations;
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t k = 0; k < a.size(); ++k) {
+      EXPECT_EQ(a[k].pointId, b[k].pointId);
+      EXPECT_LT((a[k].pixel - b[k].pixel).norm(), 1e-9);
+      observed += b[k].pointId >= 0;
+    }
+  }
+  EXPECT_GT(observed, 1000u);
+  std::map<std::int64_t, std::vector<int>> againTracks;
+  for (const SparsePoint& p : again->points) againTracks[p.id] = p.trackImageIds;
+  for (const SparsePoint& p : sfm->model.points) {
+    std::vector<int> expected = p.trackImageIds, got = againTracks[p.id];
+    std::sort(expected.begin(), expected.end());
+    std::sort(got.begin(), got.end());
+    EXPECT_EQ(got, expected) << "point " << p.id;
   }
 }
 

@@ -160,12 +160,12 @@ TEST(DenseViews, SourcesFollowTheBaselineRuleAndDepthComesFromTheGeometry) {
 
 TEST(DenseViews, APartOfTheImageThatFewViewsObserveStillGetsSourcesThatObserveIt) {
   // The reference sees a large part (x < 0) that three views observe and a small one (x > 0),
-  // like the sheet under a fold's flap, that only two others observe; every baseline is 26–35°,
-  // so each observation weighs 1.
+  // like the sheet under a fold's flap, that only two others observe; every baseline between
+  // views that observe a point is 14–40° there, so each observation weighs 1.
   SparseModel model;
   const Eigen::Vector3d target(0, 0, 0);
   const std::vector<Eigen::Vector3d> centres = {{0, 0, 600},   {300, 0, 600},  {-300, 0, 600},
-                                                {0, 300, 600}, {0, -300, 600}, {300, 300, 600}};
+                                                {0, 300, 600}, {0, -300, 600}, {300, -300, 600}};
   for (std::size_t i = 0; i < centres.size(); ++i) {
     model.cameras.push_back(test::lookAt(centres[i], target, 500, 400, 300, int(i) + 1));
   }
@@ -188,12 +188,11 @@ TEST(DenseViews, APartOfTheImageThatFewViewsObserveStillGetsSourcesThatObserveIt
   EXPECT_EQ(plans[0].sources, (std::vector<int>{1, 2, 4, 5}));
   // Camera 5 observes only the small part: cameras 0 and 4, which observe it too, are its sources.
   EXPECT_EQ(plans[5].sources, (std::vector<int>{0, 4}));
-  // A point's track, not the frustum, says who sees it: without tracks every camera sees every
-  // point, and the views are ranked by overlap.
+  // Without tracks every camera sees every point in its frustum: all five views cover all of
+  // the reference's points equally, and ties go to the lower index.
   for (SparsePoint& p : model.points) p.trackImageIds.clear();
   plans = planDenseViews(model, 4, 3.0, 2);
-  EXPECT_EQ(plans[0].sources.size(), 4u);
-  EXPECT_EQ(plans[0].sources[0], 1);
+  EXPECT_EQ(plans[0].sources, (std::vector<int>{1, 2, 3, 4}));
 }
 
 class DenseStereoBadInput : public ::testing::Test {

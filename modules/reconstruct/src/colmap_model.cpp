@@ -85,6 +85,7 @@ struct ImagePose {
   std::string name;
   Eigen::Quaterniond q;
   Eigen::Vector3d t;
+  std::vector<Observation> observations;
 };
 
 Result<std::vector<ImagePose>> readImagesBinary(const fs::path& file) {
@@ -102,7 +103,12 @@ Result<std::vector<ImagePose>> readImagesBinary(const fs::path& file) {
     p.name = in.readString();
     const auto points = in.read<std::uint64_t>();
     if (!in.ok() || points > 100000000) return malformed(file, "truncated at image " + std::to_string(i));
-    in.skip(points * (2 * sizeof(double) + sizeof(std::int64_t)));
+    p.observations.resize(std::size_t(points));
+    for (Observation& o : p.observations) {
+      o.pixel.x() = in.read<double>();
+      o.pixel.y() = in.read<double>();
+      o.pointId = in.read<std::int64_t>();  // COLMAP's "none", the largest uint64, reads as −1
+    }
     if (!in.ok()) return malformed(file, "truncated at image " + std::to_string(i));
     images.push_back(p);
   }
@@ -116,7 +122,9 @@ Result<std::vector<ImagePose>> readImagesText(const fs::path& file) {
   bool poseLine = true;
   while (std::getline(in, line)) {
     if (!line.empty() && line[0] == '#') continue;
-    if (!poseLine) {  // the 2D observations line that follows each pose
+    if (!poseLine) {  // the 2D observations line that follows each pose: X Y POINT3D_ID …
+      std::istringstream words(line);
+      for (Observation o; words >> o.pixel.x() >> o.pixel.y() >> o.pointId;) images.back().observations.push_back(o);
       poseLine = true;
       continue;
     }
@@ -152,7 +160,7 @@ Result<std::vector<SparsePoint>> readPointsBinary(const fs::path& file) {
     p.trackImageIds.reserve(std::size_t(track));
     for (std::uint64_t k = 0; k < track; ++k) {
       p.trackImageIds.push_back(int(in.read<std::uint32_t>()));
-      in.skip(sizeof(std::uint32_t));  // the index of the 2D point in that image
+      (void)in.read<std::uint32_t>();  // the index of the 2D point in that image; read, so a cut file shows
     }
     points.push_back(p);
   }
@@ -210,6 +218,7 @@ Result<SparseModel> readColmapModel(const fs::path& folder) {
     c.intrinsics = it->second;
     c.rotation = p.q;
     c.translation = p.t;
+    c.observations = p.observations;
     model.cameras.push_back(c);
   }
   std::sort(model.cameras.begin(), model.cameras.end(),
@@ -243,18 +252,34 @@ Status writeColmapModelText(const fs::path& folder, const SparseModel& model) {
   std::ostringstream images, points;
   images.precision(17);
   points.precision(17);
+  // Each point's track from the images' observations, so the two files agree.
+  std::map<std::int64_t, std::vector<std::pair<int, std::size_t>>> tracks;
+  for (const Camera& c : model.cameras) {
+    for (std::size_t k = 0; k < c.observations.size(); ++k) {
+      if (c.observations[k].pointId >= 0) tracks[c.observations[k].pointId].emplace_back(c.imageId, k);
+    }
+  }
   images << "# Image list: IMAGE_ID, QW, QX, QY, QZ, TX, TY, TZ, CAMERA_ID, NAME, then POINTS2D[] as (X, Y, POINT3D_ID)\n"
          << "# Number of images: " << model.cameras.size() << "\n";
   for (const Camera& c : model.cameras) {
     const Eigen::Quaterniond& q = c.rotation;
     images << c.imageId << ' ' << q.w() << ' ' << q.x() << ' ' << q.y() << ' ' << q.z() << ' ' << c.translation.x() << ' '
-           << c.translation.y() << ' ' << c.translation.z() << ' ' << c.intrinsics.id << ' ' << c.imageName << "\n\n";
+           << c.translation.y() << ' ' << c.translation.z() << ' ' << c.intrinsics.id << ' ' << c.imageName << '\n';
+    for (std::size_t k = 0; k < c.observations.size(); ++k) {
+      const Observation& o = c.observations[k];
+      images << (k > 0 ? " " : "") << o.pixel.x() << ' ' << o.pixel.y() << ' ' << o.pointId;
+    }
+    images << '\n';
   }
-  points << "# 3D point list: POINT3D_ID, X, Y, Z, R, G, B, ERROR, TRACK[] (omitted)\n# Number of points: "
-         << model.points.size() << "\n";
+  points << "# 3D point list: POINT3D_ID, X, Y, Z, R, G, B, ERROR, TRACK[] as (IMAGE_ID, POINT2D_IDX)\n"
+         << "# Number of points: " << model.points.size() << "\n";
   for (const SparsePoint& p : model.points) {
     points << p.id << ' ' << p.position.x() << ' ' << p.position.y() << ' ' << p.position.z() << ' ' << int(p.colour(0))
-           << ' ' << int(p.colour(1)) << ' ' << int(p.colour(2)) << ' ' << p.error << '\n';
+           << ' ' << int(p.colour(1)) << ' ' << int(p.colour(2)) << ' ' << p.error;
+    if (auto it = tracks.find(p.id); it != tracks.end()) {
+      for (const auto& [imageId, index] : it->second) points << ' ' << imageId << ' ' << index;
+    }
+    points << '\n';
   }
   if (auto s = writeFileDurably(folder / "cameras.txt", colmapCamerasText(model)); !s) return s;
   if (auto s = writeFileDurably(folder / "images.txt", images.str()); !s) return s;

@@ -44,6 +44,9 @@ double fallbackDepth(const std::vector<Camera>& cameras, std::size_t index) {
   return std::max(percentile(distances, 0.5), 1e-9);
 }
 
+// Fewer sparse points than this in a reference image say too little about where it looks.
+constexpr std::size_t kMinSamples = 8;
+
 }  // namespace
 
 std::vector<DenseViewPlan> planDenseViews(const SparseModel& model, int count, double minTriangulationAngleDeg,
@@ -64,8 +67,11 @@ std::vector<DenseViewPlan> planDenseViews(const SparseModel& model, int count, d
       auto it = cameraOfImage.find(imageId);
       if (it == cameraOfImage.end()) continue;
       observers[i].push_back(it->second);
-      observedBy[std::size_t(it->second)].push_back(int(i));
     }
+    // One observation per camera, should a track name an image twice.
+    std::sort(observers[i].begin(), observers[i].end());
+    observers[i].erase(std::unique(observers[i].begin(), observers[i].end()), observers[i].end());
+    for (int c : observers[i]) observedBy[std::size_t(c)].push_back(int(i));
   }
   std::vector<DenseViewPlan> plans(cameras.size());
 #pragma omp parallel for schedule(dynamic, 1)
@@ -76,7 +82,7 @@ std::vector<DenseViewPlan> planDenseViews(const SparseModel& model, int count, d
     std::vector<Eigen::Vector3d> samples;
     std::vector<const std::vector<int>*> sampleObservers;
     std::vector<double> depths;
-    const bool tracked = observedBy[r].size() >= 8;
+    const bool tracked = observedBy[r].size() >= kMinSamples;
     if (tracked) {
       for (int i : observedBy[r]) {
         double depth = 0;
@@ -95,7 +101,7 @@ std::vector<DenseViewPlan> planDenseViews(const SparseModel& model, int count, d
       }
     }
     DenseViewPlan& plan = plans[r];
-    if (samples.size() >= 8) {
+    if (samples.size() >= kMinSamples) {
       plan.minDepth = percentile(depths, 0.02) / 1.25;
       plan.maxDepth = percentile(depths, 0.98) * 1.25;
     } else {
@@ -120,20 +126,21 @@ std::vector<DenseViewPlan> planDenseViews(const SparseModel& model, int count, d
     // w(θ) of every candidate at every sample (0 where it does not see the sample).
     const Eigen::Vector3d refCentre = ref.centre();
     const std::size_t n = samples.size();
-    std::vector<std::vector<float>> weight(cameras.size());
-    for (std::size_t s = 0; s < cameras.size(); ++s) {
-      if (s == r) continue;
-      const Eigen::Vector3d srcCentre = cameras[s].centre();
-      weight[s].assign(n, 0.0f);
-      for (std::size_t x = 0; x < n; ++x) {
-        const bool observes = sampleObservers.empty()
-                                  ? sees(cameras[s], samples[x])
-                                  : std::find(sampleObservers[x]->begin(), sampleObservers[x]->end(), int(s)) !=
-                                        sampleObservers[x]->end();
-        if (!observes) continue;
-        const double cosAngle = (refCentre - samples[x]).normalized().dot((srcCentre - samples[x]).normalized());
-        const double angle = std::acos(std::clamp(cosAngle, -1.0, 1.0));
-        if (angle >= minAngle && angle <= maxAngle) weight[s][x] = float(std::min(1.0, angle / fullAngle));
+    std::vector<std::vector<float>> weight(cameras.size(), std::vector<float>(n, 0.0f));
+    auto weigh = [&](std::size_t s, std::size_t x) {
+      const double cosAngle = (refCentre - samples[x]).normalized().dot((cameras[s].centre() - samples[x]).normalized());
+      const double angle = std::acos(std::clamp(cosAngle, -1.0, 1.0));
+      if (angle >= minAngle && angle <= maxAngle) weight[s][x] = float(std::min(1.0, angle / fullAngle));
+    };
+    for (std::size_t x = 0; x < n; ++x) {
+      if (!sampleObservers.empty()) {
+        for (int s : *sampleObservers[x]) {
+          if (std::size_t(s) != r) weigh(std::size_t(s), x);
+        }
+        continue;
+      }
+      for (std::size_t s = 0; s < cameras.size(); ++s) {
+        if (s != r && sees(cameras[s], samples[x])) weigh(s, x);
       }
     }
     // Greedy: each pick scores the samples that have fewer than `coverViews` sources in full and
@@ -149,7 +156,10 @@ std::vector<DenseViewPlan> planDenseViews(const SparseModel& model, int count, d
         if (s == r || chosen[s]) continue;
         double gain = 0;
         for (std::size_t x = 0; x < n; ++x) gain += weight[s][x] * (covered[x] < coverViews ? 1.0 : kCoveredShare);
-        if (gain > bestGain) bestGain = gain, best = int(s);
+        if (gain > bestGain) {
+          bestGain = gain;
+          best = int(s);
+        }
       }
       if (best < 0) break;
       chosen[std::size_t(best)] = 1;

@@ -1,6 +1,7 @@
 #pragma once
 /// A photograph's camera as COLMAP models it: intrinsics (model and parameters) and pose.
 /// World → camera: x_c = R·X + t; camera looks along +z, image y down, pixel centres at +0.5.
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -44,6 +45,12 @@ struct Intrinsics {
   [[nodiscard]] Eigen::Vector2d normalisedRay(const Eigen::Vector2d& pixel) const;
 };
 
+/// A feature of a photograph: its pixel and the sparse point it observes (−1: none).
+struct Observation {
+  Eigen::Vector2d pixel = Eigen::Vector2d::Zero();
+  std::int64_t pointId = -1;
+};
+
 /// One registered photograph.
 struct Camera {
   int imageId = 0;          ///< COLMAP image id
@@ -51,6 +58,8 @@ struct Camera {
   Intrinsics intrinsics;
   Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();  ///< R (world → camera)
   Eigen::Vector3d translation = Eigen::Vector3d::Zero();         ///< t (world → camera)
+  /// COLMAP's POINTS2D of the image (empty where the model has none, as a synthetic truth).
+  std::vector<Observation> observations;
 
   [[nodiscard]] Eigen::Matrix3d R() const { return rotation.toRotationMatrix(); }
   /// Camera centre in world coordinates, −Rᵀt.

@@ -18,8 +18,8 @@ struct SparsePoint {
   Eigen::Matrix<std::uint8_t, 3, 1> colour = Eigen::Matrix<std::uint8_t, 3, 1>::Zero();
   double error = 0.0;    ///< mean reprojection error, pixels
   int trackLength = 0;   ///< number of images observing it
-  /// COLMAP image ids of the images observing it (empty when the model file leaves out tracks,
-  /// as writeColmapModelText does).
+  /// COLMAP image ids of the images observing it (empty where the model has no tracks, as a
+  /// synthetic truth).
   std::vector<int> trackImageIds;
 };
 
@@ -35,7 +35,8 @@ struct SparseModel {
 /// (binary preferred when both exist). BadInput naming the file for a malformed model.
 Result<SparseModel> readColmapModel(const std::filesystem::path& folder);
 
-/// Writes cameras.txt, images.txt and points3D.txt (without 2D observations) into `folder`.
+/// Writes cameras.txt, images.txt and points3D.txt into `folder`: a whole COLMAP model, each
+/// image with its observations and each point with the track they give.
 Status writeColmapModelText(const std::filesystem::path& folder, const SparseModel& model);
 
 /// COLMAP's cameras.txt for the model's intrinsics, one line per camera id.

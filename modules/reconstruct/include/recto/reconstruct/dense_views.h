@@ -2,15 +2,16 @@
 /// Which photographs a dense-stereo reference image is matched against, and the depth range it
 /// is searched over.
 ///
-/// Scene samples of a reference image are the sparse points it observes (their tracks name it);
-/// a model without tracks uses the sparse points it sees (in front, inside the image), and one
-/// without points (a synthetic truth, or a very sparse one) a 16×12 grid of its pixels
-/// back-projected to its fallback depth (below). A candidate source view covers a sample when
-/// the sample's track names it (without tracks: when the sample is inside its image), with
-/// weight w(θ), θ the angle between the two viewing rays at the sample: w = 0 below
-/// `minTriangulationAngleDeg` (no depth information) and above 60° (the NCC window deforms too
-/// much to match), min(1, θ / 10°) between, so wider baselines are preferred up to 10° and
-/// equally good beyond.
+/// Scene samples of a reference image are the sparse points it observes (their tracks name it,
+/// and they are inside its image). A reference that observes fewer than 8 tracked points (a
+/// model written without tracks) uses instead the sparse points it sees (in front, inside the
+/// image), and one that sees fewer than 8 of those (a synthetic truth, a very sparse model) a
+/// 16×12 grid of its pixels back-projected to its fallback depth (below). A candidate source
+/// view covers a sample when the sample's track names it (for the other two kinds of sample:
+/// when the sample is inside its image) and w(θ) > 0, θ the angle between the two viewing rays
+/// at the sample: w = 0 below `minTriangulationAngleDeg` (no depth information) and above 60°
+/// (the NCC window deforms too much to match), min(1, θ / 10°) between, so wider baselines are
+/// preferred up to 10° and equally good beyond.
 ///
 /// Sources are picked one at a time, up to `count`: each pick is the view with the largest sum
 /// of w over the samples, a sample counting in full while fewer than `coverViews` picked views
