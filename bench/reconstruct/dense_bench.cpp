@@ -2,10 +2,9 @@
 // photographs at 1600 px) and reports per-stage times, point count, peak memory and accuracy
 // against the true sheet (median and 95th percentile distance, normals, coverage). With
 // --model, the cameras and sparse points are a run's sparse/ instead (in the run's frame, so
-// there is no accuracy report; bench_remesh and bench_reconstruct_eval measure the result), and
-// --tracks 0 leaves out the points' tracks, to compare the view choice with and without them.
+// there is no accuracy report; bench_remesh and bench_reconstruct_eval measure the result).
 //   bench_dense FOLIO [--runs N] [--threads N] [--max-image-size PX] [--iterations N] [--min-consistent N]
-//               [--cover-views N] [--model DIR] [--tracks 0|1] [--ply OUT.ply]
+//               [--model DIR] [--ply OUT.ply]
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -27,14 +26,13 @@ namespace fs = std::filesystem;
 int main(int argc, char** argv) {
   recto::keepFreedMemoryForReuse();  // as the product's mains do: timings match the tools
   if (argc < 2) {
-    std::fprintf(stderr, "usage: bench_dense FOLIO [--runs N] [--threads N] [--max-image-size PX] [--iterations N] [--min-consistent N] [--cover-views N] [--model DIR] [--tracks 0|1] [--ply OUT]\n");
+    std::fprintf(stderr, "usage: bench_dense FOLIO [--runs N] [--threads N] [--max-image-size PX] [--iterations N] [--min-consistent N] [--model DIR] [--ply OUT]\n");
     return 2;
   }
   const fs::path folio = argv[1];
   int runs = 1;
   std::string ply;
   fs::path modelFolder = folio / "truth";
-  bool tracks = true;
   recto::reconstruct::DenseOptions options;
   options.threads = 2;
   for (int i = 2; i + 1 < argc; i += 2) {
@@ -44,17 +42,12 @@ int main(int argc, char** argv) {
     else if (a == "--max-image-size") options.maxImageSize = std::atoi(argv[i + 1]);
     else if (a == "--iterations") options.iterations = std::atoi(argv[i + 1]);
     else if (a == "--min-consistent") options.minConsistentViews = std::atoi(argv[i + 1]);
-    else if (a == "--cover-views") options.coverViews = std::atoi(argv[i + 1]);
     else if (a == "--model") modelFolder = argv[i + 1];
-    else if (a == "--tracks") tracks = std::atoi(argv[i + 1]) != 0;
     else if (a == "--ply") ply = argv[i + 1];
     else { std::fprintf(stderr, "bench_dense: unknown option %s\n", a.c_str()); return 2; }
   }
   auto model = recto::reconstruct::readColmapModel(modelFolder);
   const bool trueCameras = modelFolder == folio / "truth";
-  if (model && !tracks) {
-    for (auto& p : model->points) p.trackImageIds.clear();
-  }
   auto truth = recto::mesh::readPly(folio / "truth" / "mesh.ply");
   if (!model || !truth) {
     std::fprintf(stderr, "bench_dense: %s\n", (!model ? model.error() : truth.error()).message.c_str());

@@ -136,7 +136,7 @@ TEST(DenseViews, SourcesFollowTheBaselineRuleAndDepthComesFromTheGeometry) {
   model.cameras.push_back(test::lookAt({60, 0, 600}, target, 500, 400, 300, 3));   // 5.7°: half weight
   model.cameras.push_back(test::lookAt({300, 0, 600}, target, 500, 400, 300, 4));  // 26.6°: full weight
   model.cameras.push_back(test::lookAt({2000, 0, 600}, Eigen::Vector3d(4000, 0, 600), 500, 400, 300, 5));  // looks away
-  auto plans = planDenseViews(model, 3, 3.0, 2);
+  auto plans = planDenseViews(model, 3, 3.0);
   ASSERT_EQ(plans.size(), 5u);
   EXPECT_EQ(plans[0].sources, (std::vector<int>{3, 2}));
   // Without sparse points the depth is where the axes meet (600 mm), searched at 0.5…1.5 times.
@@ -152,47 +152,10 @@ TEST(DenseViews, SourcesFollowTheBaselineRuleAndDepthComesFromTheGeometry) {
       model.points.push_back(p);
     }
   }
-  plans = planDenseViews(model, 3, 3.0, 2);
+  plans = planDenseViews(model, 3, 3.0);
   EXPECT_NEAR(plans[0].minDepth, 600 / 1.25, 1e-6);
   EXPECT_NEAR(plans[0].maxDepth, 600 * 1.25, 1e-6);
   EXPECT_EQ(plans[0].sources, (std::vector<int>{3, 2}));
-}
-
-TEST(DenseViews, APartOfTheImageThatFewViewsObserveStillGetsSourcesThatObserveIt) {
-  // The reference sees a large part (x < 0) that three views observe and a small one (x > 0),
-  // like the sheet under a fold's flap, that only two others observe; every baseline between
-  // views that observe a point is 14–40° there, so each observation weighs 1.
-  SparseModel model;
-  const Eigen::Vector3d target(0, 0, 0);
-  const std::vector<Eigen::Vector3d> centres = {{0, 0, 600},   {300, 0, 600},  {-300, 0, 600},
-                                                {0, 300, 600}, {0, -300, 600}, {300, -300, 600}};
-  for (std::size_t i = 0; i < centres.size(); ++i) {
-    model.cameras.push_back(test::lookAt(centres[i], target, 500, 400, 300, int(i) + 1));
-  }
-  std::int64_t id = 0;
-  auto addPoints = [&](int count, double x0, std::vector<int> track) {
-    for (int i = 0; i < count; ++i) {
-      SparsePoint p;
-      p.id = ++id;
-      p.position = Eigen::Vector3d(x0 + 90.0 * i / count, 2.0 * (i % 40) - 40, 0);
-      p.trackImageIds = track;
-      p.trackLength = int(track.size());
-      model.points.push_back(p);
-    }
-  };
-  addPoints(400, -100, {1, 2, 3, 4});
-  addPoints(60, 10, {1, 5, 6});
-  // Ranked by overlap alone, the three views of the large part would be the sources; the small
-  // part gets its two views once the large one has two.
-  auto plans = planDenseViews(model, 4, 3.0, 2);
-  EXPECT_EQ(plans[0].sources, (std::vector<int>{1, 2, 4, 5}));
-  // Camera 5 observes only the small part: cameras 0 and 4, which observe it too, are its sources.
-  EXPECT_EQ(plans[5].sources, (std::vector<int>{0, 4}));
-  // Without tracks every camera sees every point in its frustum: all five views cover all of
-  // the reference's points equally, and ties go to the lower index.
-  for (SparsePoint& p : model.points) p.trackImageIds.clear();
-  plans = planDenseViews(model, 4, 3.0, 2);
-  EXPECT_EQ(plans[0].sources, (std::vector<int>{1, 2, 3, 4}));
 }
 
 class DenseStereoBadInput : public ::testing::Test {

@@ -30,7 +30,6 @@ Status DenseOptions::Check() const {
   if (windowStep < 1 || windowStep > windowRadius) return bad("windowStep must be 1 to windowRadius");
   if (iterations < 1) return bad("iterations must be at least 1");
   if (neighbourViews < 1 || neighbourViews > 16) return bad("neighbourViews must be 1 to 16");
-  if (coverViews < 1) return bad("coverViews must be at least 1");
   if (!(minTriangulationAngleDeg >= 0 && minTriangulationAngleDeg < 60)) return bad("minTriangulationAngleDeg must be 0 to 60");
   if (bestViews < 1) return bad("bestViews must be at least 1");
   if (!(maxMatchingCost > 0 && maxMatchingCost <= 2)) return bad("maxMatchingCost must be in (0, 2]");
@@ -57,8 +56,7 @@ Result<DenseCloud> denseStereo(const SparseModel& model, const std::filesystem::
   DenseStats stats;
 
   auto start = std::chrono::steady_clock::now();
-  const std::vector<DenseViewPlan> plans = planDenseViews(model, options.neighbourViews, options.minTriangulationAngleDeg,
-                                                             options.coverViews);
+  const std::vector<DenseViewPlan> plans = planDenseViews(model, options.neighbourViews, options.minTriangulationAngleDeg);
   bool anyPair = false;
   for (const DenseViewPlan& plan : plans) anyPair = anyPair || !plan.sources.empty();
   if (!anyPair) {

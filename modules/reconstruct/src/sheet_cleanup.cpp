@@ -434,7 +434,7 @@ Result<SheetCleanupResult> cleanUpSheet(const mesh::TriangleMesh& surface, const
   // 4. Bow-tie vertices split, then the largest component (by area) is the sheet.
   report.bowTieVertices = int(mesh::nonManifoldVertices(m.F, int(m.V.rows())).size());
   if (report.bowTieVertices > 0) applySplit(m, splitAlongEdges(m.F, int(m.V.rows()), {}));
-  {
+  auto keepLargestComponent = [&] {
     int count = 0;
     const auto comp = mesh::faceComponents(m.F, int(m.V.rows()), &count);
     const Eigen::VectorXd area = mesh::faceAreas(m.V, m.F);
@@ -447,9 +447,10 @@ Result<SheetCleanupResult> cleanUpSheet(const mesh::TriangleMesh& surface, const
     }
     std::vector<char> remove(std::size_t(m.F.rows()), 0);
     for (Eigen::Index f = 0; f < m.F.rows(); ++f) remove[std::size_t(f)] = comp[std::size_t(f)] != sheet;
-    report.strayComponents = count - 1;
-    report.strayFaces = dropFaces(remove);
-  }
+    report.strayComponents += count - 1;
+    report.strayFaces += dropFaces(remove);
+  };
+  keepLargestComponent();
   context.progress(0.3, "filling small holes");
   if (context.stopRequested()) return Error{ErrorCode::Cancelled, "clean-up cancelled"};
 
@@ -496,7 +497,14 @@ Result<SheetCleanupResult> cleanUpSheet(const mesh::TriangleMesh& surface, const
 
   // 6. Handles: cut along one non-separating cycle at a time until the genus is 0.
   mesh::TopologySummary topology = mesh::describeTopology(m.F, int(m.V.rows()));
-  while (topology.genus > 0) {
+  while (topology.genus > 0 || topology.components > 1) {
+    // A cut can leave a piece hanging by nothing but the cut (seen once on the crumpled set,
+    // where the run then failed): the sheet is still the largest piece.
+    if (topology.components > 1) {
+      keepLargestComponent();
+      topology = mesh::describeTopology(m.F, int(m.V.rows()));
+      continue;
+    }
     if (!options.cutHandles) {
       return Error{ErrorCode::BadInput, "the sheet surface has " + std::to_string(topology.genus) +
                                             " handle(s) and cutting them is switched off"};

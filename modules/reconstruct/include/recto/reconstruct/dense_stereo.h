@@ -37,10 +37,6 @@ struct DenseOptions {
   int iterations = 4;
   /// Source views per reference image (default 4).
   int neighbourViews = 4;
-  /// Source views that each part of a reference image should get before views adding to parts
-  /// already covered are preferred (default 2, as `bestViews` and `minConsistentViews`; a value
-  /// of `neighbourViews` or more ranks views by overlap alone). See planDenseViews.
-  int coverViews = 2;
   /// Views whose rays meet the reference's at less than this angle, degrees, add no depth
   /// information and are not chosen as sources (default 3).
   double minTriangulationAngleDeg = 3;

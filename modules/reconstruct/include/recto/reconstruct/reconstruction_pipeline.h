@@ -5,7 +5,8 @@
 /// folder next to the output and renamed into place at the end, so a killed run leaves no half
 /// result. Output layout (fixed; scripts rely on it), all in one frame in millimetres with the
 /// table at z = 0 and z up when the table was found:
-///   sparse/            cameras.txt, images.txt, points3D.txt (the COLMAP model, in mm)
+///   sparse/            cameras.txt, images.txt, points3D.txt (the whole COLMAP model with its
+///                      observations and tracks, in mm)
 ///   dense/fused.ply    oriented, coloured points
 ///   mesh/surface.ply   the trimmed Poisson surface;  mesh/sheet.ply  the cleaned sheet
 ///   texture/           folio.obj, folio.mtl, folio.png (atlas), folio.ply (vertex colours)
