@@ -498,8 +498,8 @@ Result<SheetCleanupResult> cleanUpSheet(const mesh::TriangleMesh& surface, const
   // 6. Handles: cut along one non-separating cycle at a time until the genus is 0.
   mesh::TopologySummary topology = mesh::describeTopology(m.F, int(m.V.rows()));
   while (topology.genus > 0 || topology.components > 1) {
-    // A cut can leave a piece hanging by nothing but the cut (seen once on the crumpled set,
-    // where the run then failed): the sheet is still the largest piece.
+    // Two pieces were found here once, after the cuts, on the crumpled set, and the run
+    // failed; the cause is not known. The sheet is the larger piece.
     if (topology.components > 1) {
       keepLargestComponent();
       topology = mesh::describeTopology(m.F, int(m.V.rows()));
