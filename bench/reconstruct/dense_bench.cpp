@@ -68,11 +68,11 @@ int main(int argc, char** argv) {
                 static_cast<long long>(s.depthPixels), static_cast<long long>(s.consistentPixels),
                 static_cast<long long>(cloud->points.rows()), s.voxelSize);
     if (trueCameras) {
-    const auto a = recto::reconstruct::test::evaluateCloud(*cloud, truth->V, truth->F, model->cameras, 1 + options.minConsistentViews);
-    std::printf("  over the sheet: %d points, distance median %.3f mm, 95%% %.3f mm, within 1 mm %.1f%%; normals median %.1f deg, "
-                "within 15 deg %.1f%%;\n  coverage (point within 2 mm) %.1f%% of the sheet seen by >= %d cameras, %.1f%% of that seen by >= 2\n",
-                a.evaluated, a.medianDistance, a.p95Distance, 100 * a.within1mm, a.medianNormalDeg, 100 * a.normalsWithin15,
-                100 * a.coverage, 1 + options.minConsistentViews, 100 * a.coverageTwoViews);
+      const auto a = recto::reconstruct::test::evaluateCloud(*cloud, truth->V, truth->F, model->cameras, 1 + options.minConsistentViews);
+      std::printf("  over the sheet: %d points, distance median %.3f mm, 95%% %.3f mm, within 1 mm %.1f%%; normals median %.1f deg, "
+                  "within 15 deg %.1f%%;\n  coverage (point within 2 mm) %.1f%% of the sheet seen by >= %d cameras, %.1f%% of that seen by >= 2\n",
+                  a.evaluated, a.medianDistance, a.p95Distance, 100 * a.within1mm, a.medianNormalDeg, 100 * a.normalsWithin15,
+                  100 * a.coverage, 1 + options.minConsistentViews, 100 * a.coverageTwoViews);
     }
     std::fflush(stdout);
     if (!ply.empty() && r == 0) {

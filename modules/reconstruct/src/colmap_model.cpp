@@ -4,6 +4,7 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <utility>
 
 #include "recto/core/durable_file.h"
 
@@ -110,7 +111,7 @@ Result<std::vector<ImagePose>> readImagesBinary(const fs::path& file) {
       o.pointId = in.read<std::int64_t>();  // COLMAP's "none", the largest uint64, reads as −1
     }
     if (!in.ok()) return malformed(file, "truncated at image " + std::to_string(i));
-    images.push_back(p);
+    images.push_back(std::move(p));
   }
   return images;
 }
@@ -136,7 +137,7 @@ Result<std::vector<ImagePose>> readImagesText(const fs::path& file) {
       return malformed(file, "bad image line: " + line);
     }
     p.q = Eigen::Quaterniond(qw, qx, qy, qz).normalized();
-    images.push_back(p);
+    images.push_back(std::move(p));
     poseLine = false;
   }
   return images;
@@ -206,7 +207,8 @@ Result<SparseModel> readColmapModel(const fs::path& folder) {
   auto poses = binary ? readImagesBinary(folder / "images.bin") : readImagesText(folder / "images.txt");
   if (!poses) return poses.error();
   SparseModel model;
-  for (const ImagePose& p : *poses) {
+  std::vector<ImagePose> images = std::move(poses).value();
+  for (ImagePose& p : images) {
     auto it = intrinsics->find(p.cameraId);
     if (it == intrinsics->end()) {
       return malformed(folder / (binary ? "images.bin" : "images.txt"),
@@ -218,8 +220,8 @@ Result<SparseModel> readColmapModel(const fs::path& folder) {
     c.intrinsics = it->second;
     c.rotation = p.q;
     c.translation = p.t;
-    c.observations = p.observations;
-    model.cameras.push_back(c);
+    c.observations = std::move(p.observations);
+    model.cameras.push_back(std::move(c));
   }
   std::sort(model.cameras.begin(), model.cameras.end(),
             [](const Camera& a, const Camera& b) { return a.imageName < b.imageName; });
