@@ -3,7 +3,7 @@
 // against the true sheet (median and 95th percentile distance, normals, coverage). With
 // --model, the cameras and sparse points are a run's sparse/ instead (in the run's frame, so
 // there is no accuracy report; bench_remesh and bench_reconstruct_eval measure the result).
-//   bench_dense FOLIO [--runs N] [--threads N] [--max-image-size PX] [--iterations N] [--min-consistent N]
+//   bench_dense FOLIO [--runs N] [--threads N] [--max-image-size PX] [--iterations N] [--min-consistent N] [--window-radius PX] [--window-step PX] [--bilateral SIGMA]
 //               [--model DIR] [--ply OUT.ply]
 #include <sys/resource.h>
 
@@ -26,7 +26,7 @@ namespace fs = std::filesystem;
 int main(int argc, char** argv) {
   recto::keepFreedMemoryForReuse();  // as the product's mains do: timings match the tools
   if (argc < 2) {
-    std::fprintf(stderr, "usage: bench_dense FOLIO [--runs N] [--threads N] [--max-image-size PX] [--iterations N] [--min-consistent N] [--model DIR] [--ply OUT]\n");
+    std::fprintf(stderr, "usage: bench_dense FOLIO [--runs N] [--threads N] [--max-image-size PX] [--iterations N] [--min-consistent N] [--window-radius PX] [--window-step PX] [--bilateral SIGMA] [--model DIR] [--ply OUT]\n");
     return 2;
   }
   const fs::path folio = argv[1];
@@ -42,6 +42,9 @@ int main(int argc, char** argv) {
     else if (a == "--max-image-size") options.maxImageSize = std::atoi(argv[i + 1]);
     else if (a == "--iterations") options.iterations = std::atoi(argv[i + 1]);
     else if (a == "--min-consistent") options.minConsistentViews = std::atoi(argv[i + 1]);
+    else if (a == "--window-radius") options.windowRadius = std::atoi(argv[i + 1]);
+    else if (a == "--window-step") options.windowStep = std::atoi(argv[i + 1]);
+    else if (a == "--bilateral") options.bilateralSigmaGrey = std::atof(argv[i + 1]);
     else if (a == "--model") modelFolder = argv[i + 1];
     else if (a == "--ply") ply = argv[i + 1];
     else { std::fprintf(stderr, "bench_dense: unknown option %s\n", a.c_str()); return 2; }

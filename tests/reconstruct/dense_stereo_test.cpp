@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <numeric>
 #include <string>
 
 #include "plane_scene.h"
@@ -38,8 +39,10 @@ double planeTexture(double x, double y) {
   return 30 + 195 * (top + b * (bottom - top));
 }
 
-// Renders the plane z = 0 (infinite, textured) into `camera`'s image, 3×3 samples per pixel.
-void renderPlane(const Camera& camera, const fs::path& path) {
+// Renders into `camera`'s image the grey level `shade(centre, ray)` of what each ray meets,
+// 3×3 samples per pixel.
+template <class Shade>
+void renderScene(const Camera& camera, const fs::path& path, Shade shade) {
   const Intrinsics& k = camera.intrinsics;
   capture::RgbImage image;
   image.width = k.width;
@@ -53,9 +56,7 @@ void renderPlane(const Camera& camera, const fs::path& path) {
       for (int sy = 0; sy < 3; ++sy) {
         for (int sx = 0; sx < 3; ++sx) {
           const double x = i + (sx + 0.5) / 3, y = j + (sy + 0.5) / 3;
-          const Eigen::Vector3d d = Rt * Eigen::Vector3d((x - k.params[1]) / k.params[0], (y - k.params[2]) / k.params[0], 1);
-          const Eigen::Vector3d p = c + (-c.z() / d.z()) * d;
-          sum += planeTexture(p.x(), p.y());
+          sum += shade(c, Rt * Eigen::Vector3d((x - k.params[1]) / k.params[0], (y - k.params[2]) / k.params[0], 1));
         }
       }
       const auto v = std::uint8_t(std::lround(sum / 9));
@@ -63,6 +64,14 @@ void renderPlane(const Camera& camera, const fs::path& path) {
     }
   }
   ASSERT_TRUE(capture::writeRgbImage(path, image).isOk());
+}
+
+// Renders the plane z = 0 (infinite, textured).
+void renderPlane(const Camera& camera, const fs::path& path) {
+  renderScene(camera, path, [](const Eigen::Vector3d& c, const Eigen::Vector3d& d) {
+    const Eigen::Vector3d p = c + (-c.z() / d.z()) * d;
+    return planeTexture(p.x(), p.y());
+  });
 }
 
 // Four cameras 600 mm above the plane, 8–12° apart, looking at the origin.
@@ -108,6 +117,54 @@ TEST(DenseStereo, TexturedPlaneComesBackAtItsDepthAndNormal) {
   EXPECT_LT(median, 0.3);
   EXPECT_LT(p95, 1.5);
   EXPECT_LT(medianAngle, 5.0);
+}
+
+// A sheet's intact edge standing over black velvet: the textured half-plane x < 0 at
+// z = kStep above a dark plane with faint noise (velvet, 5–25 grey levels). A window that
+// straddles the edge holds velvet that the sheet's plane maps to the wrong place in the other
+// views, and velvet pixels whose window holds the edge match at the sheet's plane. Weighted by
+// grey level (bilateral), the velvet samples hardly count for a sheet pixel, nor the sheet's
+// for a velvet pixel.
+TEST(DenseStereo, SheetEdgeOverDarkVelvetKeepsItsDepthUpToTheEdge) {
+  constexpr double kStep = 30;
+  recto::test::TempDir dir;
+  const SparseModel model = planeModel();
+  for (const Camera& c : model.cameras) {
+    renderScene(c, dir / c.imageName, [&](const Eigen::Vector3d& o, const Eigen::Vector3d& d) {
+      const Eigen::Vector3d top = o + ((kStep - o.z()) / d.z()) * d;
+      if (top.x() < 0) return planeTexture(top.x(), top.y());
+      const Eigen::Vector3d floor = o + (-o.z() / d.z()) * d;
+      if (floor.x() < 0) return 5.0;  // the sheet's shadowed side
+      return 5 + (planeTexture(floor.x() + 1000, floor.y()) - 30) / 195 * 20;
+    });
+    if (HasFatalFailure()) return;
+  }
+  DenseOptions options;
+  options.neighbourViews = 3;
+  auto cloud = denseStereo(model, dir.path(), options);
+  ASSERT_TRUE(cloud.isOk()) << cloud.error().message;
+  // Points on the sheet (within 1 mm of its height) per 1.5 mm column along x, over the middle
+  // 120 mm of y that every camera sees.
+  constexpr double kColumn = 1.5;
+  std::vector<int> onSheet(40, 0);
+  int floating = 0;
+  for (Eigen::Index i = 0; i < cloud->points.rows(); ++i) {
+    const Eigen::Vector3d p = cloud->points.row(i).transpose();
+    if (std::abs(p.y()) > 60 || std::abs(p.z() - kStep) > 1) continue;
+    if (p.x() >= 0 && p.x() < 30) ++floating;
+    if (p.x() < 0 && p.x() > -40 * kColumn) ++onSheet[std::size_t(-p.x() / kColumn)];
+  }
+  const double inside = std::accumulate(onSheet.begin() + 20, onSheet.end(), 0.0) / 20;
+  std::cout << "points per column from the edge inwards:";
+  for (int n : onSheet) std::cout << ' ' << n;
+  std::cout << "; inside " << inside << "; over the velvet at the sheet's height " << floating << "\n";
+  ASSERT_GT(inside, 30);
+  // The sheet does not grow over the velvet: plain NCC put 59 points there per 88 of a column
+  // inside (the sheet's edge, at its plane, matches well in a window that is mostly velvet).
+  EXPECT_LT(floating, 0.25 * inside);
+  // And it keeps its depth up to the edge: the four columns (6 mm, 4 pixels) along it hold
+  // at least 60 % of the inside's density each.
+  for (int c = 0; c < 4; ++c) EXPECT_GT(onSheet[std::size_t(c)], 0.6 * inside) << "column " << c;
 }
 
 TEST(DenseStereo, PlyRoundTripKeepsPointsNormalsColoursAndViews) {

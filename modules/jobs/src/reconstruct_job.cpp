@@ -40,6 +40,7 @@ std::string parametersJson(const reconstruct::ReconstructionOptions& o) {
                         {"dense_max_image_size", o.dense.maxImageSize},
                         {"dense_iterations", o.dense.iterations},
                         {"dense_window_radius", o.dense.windowRadius},
+                        {"dense_bilateral_sigma_grey", o.dense.bilateralSigmaGrey},
                         {"target_triangles", o.cleanup.targetTriangles},
                         {"texture_max_dpi", o.texture.maxTexelsPerMm * 25.4},
                         {"blend_count", o.views.blendCount}}

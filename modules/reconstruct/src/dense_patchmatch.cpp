@@ -44,6 +44,13 @@ std::uint64_t mix(std::uint64_t a, std::uint64_t b) {
   return r.next();
 }
 
+/// A reference pixel's window: each sample's weight, and weight × grey level.
+struct ReferenceWindow {
+  explicit ReferenceWindow(int samples) : weight(std::size_t(samples)), weighted(std::size_t(samples)) {}
+  std::vector<float> weight, weighted;
+  float weightSum = 0, mean = 0, centred = 0;  ///< Σw, weighted mean, Σw(v − mean)²
+};
+
 // The reference→source transfer for planes: H = A + B·mᵀ, with A = K_s R K_r⁻¹, B = K_s t,
 // m = K_r⁻ᵀ n / (nᵀX) for the plane through X with normal n (reference camera coordinates).
 struct SourceTransfer {
@@ -64,6 +71,13 @@ class PatchMatcher {
         bestViews_(std::max(1, std::min<int>(options.bestViews, int(sources.size())))) {
     for (int d = -radius_; d <= radius_; d += step_) offsets_.push_back(d);
     samples_ = int(offsets_.size() * offsets_.size());
+    if (options.bilateralSigmaGrey > 0) {
+      greyFalloff_ = float(0.5 / (options.bilateralSigmaGrey * options.bilateralSigmaGrey));
+      const float spatialFalloff = 0.5f / float(radius_ * radius_);
+      for (int dy : offsets_) {
+        for (int dx : offsets_) spatialWeight_.push_back(std::exp(-float(dx * dx + dy * dy) * spatialFalloff));
+      }
+    }
     for (const StereoImage* s : sources) {
       const Eigen::Matrix3d R = s->R * ref.R.transpose();
       const Eigen::Vector3d t = s->t - R * ref.t;
@@ -84,31 +98,36 @@ class PatchMatcher {
   /// Viewing ray of a pixel, z = 1.
   [[nodiscard]] Eigen::Vector3f ray(int x, int y) const { return {(float(x) - cx_) / fx_, (float(y) - cy_) / fy_, 1.0f}; }
 
-  /// Gathers the reference window of (x, y) into `window` and returns its centred sum of
-  /// squares, or a negative value when the window leaves the image or has no texture.
-  float gatherWindow(int x, int y, float* window, float& mean) const {
-    if (x < radius_ || y < radius_ || x >= ref_.width - radius_ || y >= ref_.height - radius_) return -1;
-    float sum = 0, sum2 = 0;
+  /// Gathers the reference window of (x, y) with its sample weights; false when the window
+  /// leaves the image or has no texture.
+  bool gatherWindow(int x, int y, ReferenceWindow& window) const {
+    if (x < radius_ || y < radius_ || x >= ref_.width - radius_ || y >= ref_.height - radius_) return false;
+    const float centre = ref_.at(x, y);
+    float weightSum = 0, sum = 0, sum2 = 0;
     int k = 0;
     for (int dy : offsets_) {
       for (int dx : offsets_) {
         const float v = ref_.at(x + dx, y + dy);
-        window[k++] = v;
-        sum += v;
-        sum2 += v * v;
+        const float d = v - centre;
+        const float w = greyFalloff_ > 0 ? spatialWeight_[std::size_t(k)] * std::exp(-d * d * greyFalloff_) : 1.0f;
+        window.weight[std::size_t(k)] = w;
+        window.weighted[std::size_t(k)] = w * v;
+        ++k;
+        weightSum += w;
+        sum += w * v;
+        sum2 += w * v * v;
       }
     }
-    if (!std::isfinite(sum)) return -1;
-    mean = sum / float(samples_);
-    const float centred = sum2 - float(samples_) * mean * mean;
-    if (centred < float(samples_) * kMinWindowSigma * kMinWindowSigma) return -1;
-    return centred;
+    if (!std::isfinite(sum)) return false;
+    window.weightSum = weightSum;
+    window.mean = sum / weightSum;
+    window.centred = sum2 - weightSum * window.mean * window.mean;
+    return window.centred >= weightSum * kMinWindowSigma * kMinWindowSigma;
   }
 
   /// 1 − NCC averaged over the best source views, for the plane of `normal` through the pixel's
   /// ray at `depth`; kInvalidCost when no view can judge it.
-  float cost(int x, int y, float depth, const Eigen::Vector3f& normal, const float* window, float refMean,
-             float refCentred) const {
+  float cost(int x, int y, float depth, const Eigen::Vector3f& normal, const ReferenceWindow& window) const {
     const Eigen::Vector3f r = ray(x, y);
     const float c = depth * normal.dot(r);
     if (!(c < 0) || -normal.dot(r) < kMaxNormalToRayCos * r.norm()) return kInvalidCost;
@@ -116,7 +135,7 @@ class PatchMatcher {
                             (normal.z() - normal.x() * cx_ / fx_ - normal.y() * cy_ / fy_) / c);
     std::array<float, 16> costs;
     const int views = int(std::min<std::size_t>(sources_.size(), costs.size()));
-    const float n = float(samples_);
+    const float n = window.weightSum;
     for (int v = 0; v < views; ++v) {
       const SourceTransfer& s = sources_[std::size_t(v)];
       const Eigen::Matrix3f H = s.A + s.B * m.transpose();
@@ -135,9 +154,11 @@ class PatchMatcher {
           }
           const float invZ = 1.0f / q.z();
           const float value = s.image->sample(q.x() * invZ, q.y() * invZ);
-          sum += value;
-          sum2 += value * value;
-          cross += value * window[k++];
+          const float weighted = window.weight[std::size_t(k)] * value;
+          sum += weighted;
+          sum2 += weighted * value;
+          cross += value * window.weighted[std::size_t(k)];
+          ++k;
         }
         if (!inside) break;
       }
@@ -146,7 +167,7 @@ class PatchMatcher {
       const float mean = sum / n;
       const float centred = sum2 - n * mean * mean;
       if (centred < n * kMinWindowSigma * kMinWindowSigma) continue;
-      const float ncc = (cross - n * mean * refMean) / std::sqrt(centred * refCentred);
+      const float ncc = (cross - n * mean * window.mean) / std::sqrt(centred * window.centred);
       costs[std::size_t(v)] = std::clamp(1.0f - ncc, 0.0f, 2.0f);
     }
     std::partial_sort(costs.begin(), costs.begin() + bestViews_, costs.begin() + views);
@@ -185,6 +206,8 @@ class PatchMatcher {
   int radius_, step_, bestViews_;
   std::vector<int> offsets_;
   int samples_ = 0;
+  float greyFalloff_ = 0;              ///< 1/2σ² of the bilateral grey weight; 0: off
+  std::vector<float> spatialWeight_;  ///< the bilateral distance weight per sample
   std::vector<SourceTransfer> sources_;
   float fx_ = 1, fy_ = 1, cx_ = 0, cy_ = 0;
 };
@@ -209,16 +232,14 @@ bool patchMatch(const StereoImage& ref, const std::vector<const StereoImage*>& s
 #pragma omp parallel for schedule(dynamic, 4) num_threads(threads)
   for (int y = 0; y < h; ++y) {
     Random random(mix(seed, std::uint64_t(y)));
-    std::vector<float> window(static_cast<std::size_t>(samples));
+    ReferenceWindow window(samples);
     for (int x = 0; x < w; ++x) {
-      float mean = 0;
-      const float centred = matcher.gatherWindow(x, y, window.data(), mean);
-      if (centred < 0) continue;
+      if (!matcher.gatherWindow(x, y, window)) continue;
       const std::size_t p = std::size_t(y) * w + x;
       const Eigen::Vector3f r = matcher.ray(x, y);
       map.depth[p] = matcher.minDepth() + range * random.uniform();
       map.normal[p] = PatchMatcher::randomNormal(r, random);
-      map.cost[p] = matcher.cost(x, y, map.depth[p], map.normal[p], window.data(), mean, centred);
+      map.cost[p] = matcher.cost(x, y, map.depth[p], map.normal[p], window);
     }
   }
 
@@ -233,13 +254,11 @@ bool patchMatch(const StereoImage& ref, const std::vector<const StereoImage*>& s
 #pragma omp parallel for schedule(dynamic, 4) num_threads(threads)
       for (int y = 0; y < h; ++y) {
         Random random(mix(mix(seed, std::uint64_t(y)), std::uint64_t(2 * iteration + colour + 1)));
-        std::vector<float> window(static_cast<std::size_t>(samples));
+        ReferenceWindow window(samples);
         for (int x = (y + colour) % 2; x < w; x += 2) {
           const std::size_t p = std::size_t(y) * w + x;
           if (map.depth[p] <= 0) continue;
-          float mean = 0;
-          const float centred = matcher.gatherWindow(x, y, window.data(), mean);
-          if (centred < 0) continue;
+          if (!matcher.gatherWindow(x, y, window)) continue;
           const Eigen::Vector3f r = matcher.ray(x, y);
           float bestCost = map.cost[p], bestDepth = map.depth[p];
           Eigen::Vector3f bestNormal = map.normal[p];
@@ -248,7 +267,7 @@ bool patchMatch(const StereoImage& ref, const std::vector<const StereoImage*>& s
             // Propagation spreads one plane over a region; a neighbour's copy of the plane this
             // pixel already holds costs what it costs now.
             if (normal == bestNormal && std::abs(depth - bestDepth) <= 1e-6f * bestDepth) return;
-            const float c = matcher.cost(x, y, depth, normal, window.data(), mean, centred);
+            const float c = matcher.cost(x, y, depth, normal, window);
             if (c < bestCost) {
               bestCost = c;
               bestDepth = depth;

@@ -33,6 +33,14 @@ struct DenseOptions {
   /// Window sampled every `windowStep` pixels (default 2: 5×5 samples of the 9×9 window), which
   /// keeps the window's support at a quarter of the cost, as Gipuma does.
   int windowStep = 2;
+  /// Bilateral weights of the window's samples (Yoon and Kweon; COLMAP's PatchMatch): a sample
+  /// counts by exp(−Δ²/2σ²) for its grey-level difference Δ from the centre pixel, and by a
+  /// Gaussian of its distance with σ = windowRadius; 0: every sample counts fully. Default 20
+  /// grey levels: velvet beside a sheet's edge hardly counts for the sheet's pixels, nor the
+  /// sheet for the velvet's. On the crumpled folio with the true cameras (bench_dense, then
+  /// bench_remesh and bench_reconstruct_eval) the sheet's RMS went from 0.41 mm (off) to 0.25 mm
+  /// (20); 10 gave 0.19 mm but fewer points and 1 % less of the sheet within 1 mm.
+  double bilateralSigmaGrey = 20;
   /// PatchMatch iterations, each a red and a black half-sweep (default 4).
   int iterations = 4;
   /// Source views per reference image (default 4).
