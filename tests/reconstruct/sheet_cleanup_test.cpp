@@ -331,6 +331,56 @@ TEST(SheetCleanup, ReportsTheAreaOfTheLargestPieceItDrops) {
   EXPECT_EQ(strayPieceNotice(found, withCorners, "mm"), "");
 }
 
+TEST(SheetCleanup, TheTableIsThePlaneUnderTheSheetNotItsDarkMargin) {
+  // Velvet with few points: a dark 100 × 100 mm table (1681 vertices) at z = 0, and over it a
+  // sheet at z = 5 whose burnt margin, a dark ring 13 mm wide, is flat and holds almost four
+  // times as many dark vertices; inside the margin the sheet sags to z = 2. The plane with most dark
+  // vertices is the margin's, but the table lies under it: the table is the plane at z = 0, and
+  // the whole sheet stays.
+  mesh::TriangleMesh all = test::planeGrid(120, 100.0, 5.0);
+  const auto sheetVertices = all.V.rows();
+  all.C.setConstant(sheetVertices, 3, std::uint8_t(200));
+  int dark = 0;
+  for (Eigen::Index v = 0; v < sheetVertices; ++v) {
+    const double x = all.V(v, 0), y = all.V(v, 1);
+    const double inset = std::min({x, y, 100 - x, 100 - y});
+    if (inset < 13) {
+      all.C.row(v).setConstant(std::uint8_t(30));
+      ++dark;
+    } else {
+      all.V(v, 2) = 5 - 3 * std::sin(M_PI * (x - 13) / 74) * std::sin(M_PI * (y - 13) / 74);
+    }
+  }
+  const mesh::TriangleMesh table = test::planeGrid(40, 100.0, 0.0);
+  ASSERT_GT(dark, 3 * table.V.rows());
+  all.V.conservativeResize(sheetVertices + table.V.rows(), 3);
+  all.V.bottomRows(table.V.rows()) = table.V;
+  all.C.conservativeResize(all.V.rows(), 3);
+  all.C.bottomRows(table.V.rows()).setConstant(std::uint8_t(20));
+  const auto sheetFaces = all.F.rows();
+  all.F.conservativeResize(sheetFaces + table.F.rows(), 3);
+  all.F.bottomRows(table.F.rows()) = table.F.array() + int(sheetVertices);
+  all.N = mesh::vertexNormals(all.V, all.F);
+
+  const double h = 100.0 / 120;
+  auto plane = fitTablePlane(all, h, {});
+  ASSERT_TRUE(plane.isOk()) << plane.error().message;
+  EXPECT_GT(plane->normal.z(), 0.999);
+  EXPECT_NEAR(plane->offset, 0.0, 0.05);
+  SheetCleanupOptions o;
+  o.targetTriangles = 0;
+  auto r = cleanUpSheet(all, o);
+  ASSERT_TRUE(r.isOk()) << r.error().message;
+  EXPECT_EQ(r->report.tableFaces, table.F.rows());
+  EXPECT_EQ(r->sheet.F.rows(), sheetFaces);
+  // Without the rule, the margin's plane was taken: the sheet lost its margin and its sag.
+  TablePlaneOptions anyPlane;
+  anyPlane.maxUnderShare = 1e9;
+  auto margin = fitTablePlane(all, h, anyPlane);
+  ASSERT_TRUE(margin.isOk()) << margin.error().message;
+  EXPECT_NEAR(std::abs(margin->offset), 5.0, 0.05);
+}
+
 TEST(SheetCleanup, BadInputIsAClearError) {
   mesh::TriangleMesh empty;
   EXPECT_EQ(cleanUpSheet(empty, {}).error().code, ErrorCode::BadInput);

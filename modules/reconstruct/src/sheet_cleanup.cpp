@@ -188,6 +188,7 @@ Status TablePlaneOptions::Check() const {
   if (!(minInlierFraction > 0 && minInlierFraction <= 1)) {
     return Error{ErrorCode::BadInput, "TablePlaneOptions.minInlierFraction must be in (0, 1]"};
   }
+  if (!(maxUnderShare >= 0)) return Error{ErrorCode::BadInput, "TablePlaneOptions.maxUnderShare must not be negative"};
   return {};
 }
 
@@ -291,9 +292,23 @@ Result<TablePlane> fitTablePlane(const mesh::TriangleMesh& surface, double h, co
   std::uniform_int_distribution<std::size_t> pick(0, candidates.size() - 1);
   // Score on a subsample: the table has tens of thousands of vertices.
   const std::size_t stride = std::max<std::size_t>(1, candidates.size() / 20000);
+  const Eigen::Index allStride = std::max<Eigen::Index>(1, surface.V.rows() / 20000);
+  const Eigen::MatrixX3d N = surface.N.rows() == surface.V.rows() ? surface.N : mesh::vertexNormals(surface.V, surface.F);
+  // The table carries everything: a plane with much of the surface under it (on the side its
+  // inliers' normals face away from) runs through the sheet, e.g. along its dark burnt margin
+  // when the velvet has few points, and "below the table" would then take a part of the sheet.
+  // Counted on the same footing as the inliers: vertices per candidate subsampled.
+  auto under = [&](const Eigen::Vector3d& n, double d, double upSign) {
+    std::size_t count = 0;
+    for (Eigen::Index v = 0; v < surface.V.rows(); v += allStride) {
+      count += upSign * (n.dot(surface.V.row(v).transpose()) + d) < -tol;
+    }
+    return double(count) * double(allStride) / double(stride);
+  };
   Eigen::Vector3d bestN = Eigen::Vector3d::UnitZ();
   double bestD = 0;
   std::size_t bestCount = 0;
+  bool bestSupports = false;
   for (int it = 0; it < options.iterations; ++it) {
     const Eigen::Vector3d a = surface.V.row(candidates[pick(rng)]).transpose();
     const Eigen::Vector3d b = surface.V.row(candidates[pick(rng)]).transpose();
@@ -303,10 +318,16 @@ Result<TablePlane> fitTablePlane(const mesh::TriangleMesh& surface, double h, co
     n.normalize();
     const double d = -n.dot(a);
     std::size_t count = 0;
+    double up = 0;
     for (std::size_t i = 0; i < candidates.size(); i += stride) {
-      count += std::abs(n.dot(surface.V.row(candidates[i]).transpose()) + d) < tol;
+      const int v = candidates[i];
+      if (std::abs(n.dot(surface.V.row(v).transpose()) + d) < tol) ++count, up += N.row(v).dot(n);
     }
-    if (count > bestCount) bestCount = count, bestN = n, bestD = d;
+    if (count <= bestCount && (bestSupports || count == 0)) continue;
+    const bool supports = under(n, d, up < 0 ? -1.0 : 1.0) <= options.maxUnderShare * double(count);
+    if ((supports && !bestSupports) || (supports == bestSupports && count > bestCount)) {
+      bestCount = count, bestN = n, bestD = d, bestSupports = supports;
+    }
   }
   // Least-squares refinement on all inliers (twice: the inlier set moves with the plane).
   TablePlane plane;
@@ -337,7 +358,6 @@ Result<TablePlane> fitTablePlane(const mesh::TriangleMesh& surface, double h, co
                                           std::to_string(candidates.size()) + " dark vertices"};
   }
   // Up is where the surface normals of the table point (towards the cameras).
-  const Eigen::MatrixX3d N = surface.N.rows() == surface.V.rows() ? surface.N : mesh::vertexNormals(surface.V, surface.F);
   double up = 0, sq = 0;
   for (int v : candidates) {
     const double d = plane.signedDistance(surface.V.row(v).transpose());

@@ -36,11 +36,16 @@ struct TablePlaneOptions {
   /// Vertices darker than this (Rec. 709 luma, 0–255) are velvet candidates (default 50).
   /// Without vertex colours every vertex is a candidate.
   double darkLuma = 50.0;
-  /// RANSAC trials (default 400) and their seed (default 1).
-  int iterations = 400;
+  /// RANSAC trials (default 1000) and their seed (default 1). A table with the least share of
+  /// the dark vertices it may have (minInlierFraction, 0.2) is drawn by three of its own
+  /// vertices with odds 0.2³ per trial: 1000 trials miss it once in 3000 fits, 400 once in 25.
+  int iterations = 1000;
   std::uint64_t seed = 1;
   /// A table must hold at least this fraction of the candidates (default 0.2).
   double minInlierFraction = 0.2;
+  /// A plane with more vertices under it than this share of its inliers is not the table
+  /// (default 0.1), unless no plane has fewer: the table carries the sheet.
+  double maxUnderShare = 0.1;
   [[nodiscard]] Status Check() const;
 };
 
