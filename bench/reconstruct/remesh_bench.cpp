@@ -2,7 +2,7 @@
 // clean-up options can be compared on one cloud (COLMAP and the dense step vary from run to
 // run). Writes OUT_DIR/mesh/{surface,sheet}.ply and copies the run's sparse/ and dense/, so
 // that bench_reconstruct_eval OUT_DIR FOLIO_DIR measures the result.
-// Usage: bench_remesh RUN_DIR OUT_DIR [--max-gap-area SPACINGS2] [--dark-luma L] [--table-tolerance EDGES]
+// Usage: bench_remesh RUN_DIR OUT_DIR [--max-gap-area SPACINGS2] [--dark-luma L] [--table-tolerance EDGES] [--target-triangles N] [--trim-distance SPACINGS] [--min-neighbours N]
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -27,7 +27,7 @@ int fail(const std::string& what) {
 
 int main(int argc, char** argv) {
   recto::keepFreedMemoryForReuse();
-  const char* usage = "usage: bench_remesh RUN_DIR OUT_DIR [--max-gap-area SPACINGS2] [--dark-luma L] [--table-tolerance EDGES]";
+  const char* usage = "usage: bench_remesh RUN_DIR OUT_DIR [--max-gap-area SPACINGS2] [--dark-luma L] [--table-tolerance EDGES] [--target-triangles N] [--trim-distance SPACINGS] [--min-neighbours N]";
   if (argc < 3 || argc % 2 == 0) return fail(usage);
   const fs::path run = argv[1], out = argv[2];
   reconstruct::SurfaceMeshOptions options;
@@ -40,6 +40,9 @@ int main(int argc, char** argv) {
     if (a == "--max-gap-area") options.trim.maxGapAreaSpacings = value;
     else if (a == "--dark-luma") cleanup.table.darkLuma = value;
     else if (a == "--table-tolerance") cleanup.table.toleranceEdges = value;
+    else if (a == "--target-triangles") cleanup.targetTriangles = int(value);
+    else if (a == "--trim-distance") options.trim.maxDistanceSpacings = value;
+    else if (a == "--min-neighbours") options.trim.minNeighbours = int(value);
     else return fail(usage);
   }
   if (auto s = cleanup.Check(); !s) return fail(s.error().message);
@@ -67,6 +70,9 @@ int main(int argc, char** argv) {
               "holes %d filled, %d kept; sheet %lld triangles\n",
               static_cast<long long>(r.tableFaces), r.strayComponents, static_cast<long long>(r.strayFaces),
               r.largestStrayArea, r.sheetArea, r.holesFilled, r.holesKept, static_cast<long long>(cleaned->sheet.F.rows()));
+  std::printf("table plane: normal (%.4f, %.4f, %.4f), offset %.3f, %d inliers, rms %.3f; edge length %.3f\n",
+              r.table.normal.x(), r.table.normal.y(), r.table.normal.z(), r.table.offset, r.table.inliers, r.table.rms,
+              r.medianEdgeLength);
   if (auto s = mesh::writePly(out / "mesh" / "surface.ply", surface->mesh); !s) return fail(s.error().message);
   if (auto s = mesh::writePly(out / "mesh" / "sheet.ply", cleaned->sheet); !s) return fail(s.error().message);
   std::printf("wrote %s\n", (out / "mesh" / "sheet.ply").string().c_str());
