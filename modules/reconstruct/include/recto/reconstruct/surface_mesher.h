@@ -26,10 +26,13 @@ struct PointTrimOptions {
   /// removed (default 3): Poisson's closed surface away from the data, membranes over holes.
   double maxDistanceSpacings = 3.0;
   /// Faces with a vertex that has fewer input points than this within `densityRadiusSpacings`
-  /// spacings are removed (default 3 within 4 spacings, where an evenly sampled surface has
-  /// about 50 and a random one still over 10): thin fringes of stray points (0: no
-  /// density test).
-  int minNeighbours = 3;
+  /// spacings are removed (0, the default: no density test; an evenly sampled surface has
+  /// about 50 within 4 spacings): thin fringes of stray points. Since the dense step weights
+  /// its window by grey level, such fringes off the sheet's edge are rare, and 3 within 4
+  /// spacings cut cracks a few millimetres inside the edge whose islands the clean-up then
+  /// dropped: on the crumpled folio's cloud 88.0 % of the sheet within 1 mm (RMS 0.30 mm)
+  /// against 89.3 % (0.34 mm) without the test (bench/reconstruct/README.md).
+  int minNeighbours = 0;
   double densityRadiusSpacings = 4.0;
   /// A piece the tests above would cut out that kept faces enclose and that has at most this
   /// many squared spacings of area stays (default 600; 0: none). Such a piece is a gap where the
