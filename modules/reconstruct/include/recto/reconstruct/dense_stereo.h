@@ -8,7 +8,8 @@
 /// Pipeline: the photographs are downscaled to `maxImageSize` and undistorted to pinhole images
 /// through the camera model (camera.h); each reference image gets `neighbourViews` source views
 /// (dense_views.h); PatchMatch finds per pixel the plane (depth, normal) that maximises the
-/// photometric NCC, warped by the plane's homography, over the best two source views; a pixel
+/// photometric NCC (each window sample weighted by its grey level and distance from the centre),
+/// warped by the plane's homography, over the best two source views; a pixel
 /// survives when enough source depth maps agree with it; survivors are back-projected, averaged
 /// with the source points that agree, and merged on a voxel grid of one pixel footprint.
 #include <cstdint>
