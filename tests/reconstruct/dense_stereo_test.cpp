@@ -134,7 +134,7 @@ TEST(DenseStereo, SheetEdgeOverDarkVelvetKeepsItsDepthUpToTheEdge) {
       const Eigen::Vector3d top = o + ((kStep - o.z()) / d.z()) * d;
       if (top.x() < 0) return planeTexture(top.x(), top.y());
       const Eigen::Vector3d floor = o + (-o.z() / d.z()) * d;
-      if (floor.x() < 0) return 5.0;  // the sheet's shadowed side
+      if (floor.x() < 0) return 5.0;  // the floor under the sheet, in its shadow
       return 5 + (planeTexture(floor.x() + 1000, floor.y()) - 30) / 195 * 20;
     });
     if (HasFatalFailure()) return;

@@ -332,9 +332,10 @@ TEST(SheetCleanup, ReportsTheAreaOfTheLargestPieceItDrops) {
 }
 
 TEST(SheetCleanup, TheTableIsThePlaneUnderTheSheetNotItsDarkMargin) {
-  // Velvet with few points: a dark 100 × 100 mm table (1681 vertices) at z = 0, and over it a
-  // sheet at z = 5 whose burnt margin, a dark ring 13 mm wide, is flat and holds almost four
-  // times as many dark vertices; inside the margin the sheet sags to z = 2. The plane with most dark
+  // Velvet with few points: a dark 100 × 100 mm table (2401 vertices, a quarter of the dark
+  // ones) at z = 0, and over it a sheet at z = 5 whose burnt margin, a dark ring 13 mm wide, is
+  // flat and holds almost three times as many dark vertices; inside the margin the sheet sags
+  // to z = 2. The plane with most dark
   // vertices is the margin's, but the table lies under it: the table is the plane at z = 0, and
   // the whole sheet stays.
   mesh::TriangleMesh all = test::planeGrid(120, 100.0, 5.0);
@@ -351,8 +352,8 @@ TEST(SheetCleanup, TheTableIsThePlaneUnderTheSheetNotItsDarkMargin) {
       all.V(v, 2) = 5 - 3 * std::sin(M_PI * (x - 13) / 74) * std::sin(M_PI * (y - 13) / 74);
     }
   }
-  const mesh::TriangleMesh table = test::planeGrid(40, 100.0, 0.0);
-  ASSERT_GT(dark, 3 * table.V.rows());
+  const mesh::TriangleMesh table = test::planeGrid(48, 100.0, 0.0);
+  ASSERT_GT(dark, 2.5 * double(table.V.rows()));
   all.V.conservativeResize(sheetVertices + table.V.rows(), 3);
   all.V.bottomRows(table.V.rows()) = table.V;
   all.C.conservativeResize(all.V.rows(), 3);

@@ -41,6 +41,9 @@ std::string parametersJson(const reconstruct::ReconstructionOptions& o) {
                         {"dense_iterations", o.dense.iterations},
                         {"dense_window_radius", o.dense.windowRadius},
                         {"dense_bilateral_sigma_grey", o.dense.bilateralSigmaGrey},
+                        {"trim_min_neighbours", o.surface.trim.minNeighbours},
+                        {"table_max_under_share", o.cleanup.table.maxUnderShare},
+                        {"table_iterations", o.cleanup.table.iterations},
                         {"target_triangles", o.cleanup.targetTriangles},
                         {"texture_max_dpi", o.texture.maxTexelsPerMm * 25.4},
                         {"blend_count", o.views.blendCount}}

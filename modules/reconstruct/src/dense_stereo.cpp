@@ -28,7 +28,9 @@ Status DenseOptions::Check() const {
   if (maxImageSize < 32) return bad("maxImageSize must be at least 32 pixels");
   if (windowRadius < 1 || windowRadius > 15) return bad("windowRadius must be 1 to 15 pixels");
   if (windowStep < 1 || windowStep > windowRadius) return bad("windowStep must be 1 to windowRadius");
-  if (!(bilateralSigmaGrey >= 0)) return bad("bilateralSigmaGrey must be 0 (off) or positive");
+  if (!(bilateralSigmaGrey == 0 || bilateralSigmaGrey >= 1)) {
+    return bad("bilateralSigmaGrey must be 0 (off) or at least 1 grey level");
+  }
   if (iterations < 1) return bad("iterations must be at least 1");
   if (neighbourViews < 1 || neighbourViews > 16) return bad("neighbourViews must be 1 to 16");
   if (!(minTriangulationAngleDeg >= 0 && minTriangulationAngleDeg < 60)) return bad("minTriangulationAngleDeg must be 0 to 60");

@@ -292,6 +292,7 @@ Result<TablePlane> fitTablePlane(const mesh::TriangleMesh& surface, double h, co
   std::uniform_int_distribution<std::size_t> pick(0, candidates.size() - 1);
   // Score on a subsample: the table has tens of thousands of vertices.
   const std::size_t stride = std::max<std::size_t>(1, candidates.size() / 20000);
+  const std::size_t sampled = (candidates.size() + stride - 1) / stride;
   const Eigen::Index allStride = std::max<Eigen::Index>(1, surface.V.rows() / 20000);
   const Eigen::MatrixX3d N = surface.N.rows() == surface.V.rows() ? surface.N : mesh::vertexNormals(surface.V, surface.F);
   // The table carries everything: a plane with much of the surface under it (on the side its
@@ -324,7 +325,10 @@ Result<TablePlane> fitTablePlane(const mesh::TriangleMesh& surface, double h, co
       if (std::abs(n.dot(surface.V.row(v).transpose()) + d) < tol) ++count, up += N.row(v).dot(n);
     }
     if (count <= bestCount && (bestSupports || count == 0)) continue;
-    const bool supports = under(n, d, up < 0 ? -1.0 : 1.0) <= options.maxUnderShare * double(count);
+    // Only a plane that could be the table at all (minInlierFraction) may win by the rule, so
+    // that a plane through a few dark points with nothing under it cannot beat a real table.
+    const bool supports = double(count) >= options.minInlierFraction * double(sampled) &&
+                          under(n, d, up < 0 ? -1.0 : 1.0) <= options.maxUnderShare * double(count);
     if ((supports && !bestSupports) || (supports == bestSupports && count > bestCount)) {
       bestCount = count, bestN = n, bestD = d, bestSupports = supports;
     }

@@ -36,11 +36,13 @@ struct DenseOptions {
   int windowStep = 2;
   /// Bilateral weights of the window's samples (Yoon and Kweon; COLMAP's PatchMatch): a sample
   /// counts by exp(−Δ²/2σ²) for its grey-level difference Δ from the centre pixel, and by a
-  /// Gaussian of its distance with σ = windowRadius; 0: every sample counts fully. Default 20
+  /// Gaussian of its distance with σ = windowRadius; 0: every sample counts fully. The texture
+  /// test then sees mostly the samples like the centre, so inside a uniform ink stroke a pixel
+  /// may get no depth (the fused cloud had 428k points against 450k). Default 20
   /// grey levels: velvet beside a sheet's edge hardly counts for the sheet's pixels, nor the
   /// sheet for the velvet's. On the crumpled folio with the true cameras (bench_dense, then
   /// bench_remesh and bench_reconstruct_eval) the sheet's RMS went from 0.41 mm (off) to 0.25 mm
-  /// (20); 10 gave 0.19 mm but fewer points and 1 % less of the sheet within 1 mm.
+  /// (20); 10 gave 0.19 mm but fewer points and 1 % less of the sheet within 1 mm. 0 or ≥ 1.
   double bilateralSigmaGrey = 20;
   /// PatchMatch iterations, each a red and a black half-sweep (default 4).
   int iterations = 4;

@@ -44,7 +44,8 @@ struct TablePlaneOptions {
   /// A table must hold at least this fraction of the candidates (default 0.2).
   double minInlierFraction = 0.2;
   /// A plane with more vertices under it than this share of its inliers is not the table
-  /// (default 0.1), unless no plane has fewer: the table carries the sheet.
+  /// (default 0.1), unless no plane that holds minInlierFraction has fewer: the table carries
+  /// the sheet.
   double maxUnderShare = 0.1;
   [[nodiscard]] Status Check() const;
 };
@@ -108,7 +109,10 @@ std::string strayPieceNotice(const SheetCleanupReport& report, const SheetCleanu
 
 /// RANSAC plane through the dark vertices (all vertices without colours), refined by least
 /// squares on the inliers and oriented along their normals. `h` is the edge length that
-/// options.toleranceEdges refers to. NotFound when no plane holds options.minInlierFraction.
+/// options.toleranceEdges refers to. A plane with more vertices under it than
+/// options.maxUnderShare × its inliers loses to any that holds options.minInlierFraction and
+/// has fewer; without such a plane, the one with most inliers is taken. NotFound when no plane
+/// holds options.minInlierFraction.
 Result<TablePlane> fitTablePlane(const mesh::TriangleMesh& surface, double h, const TablePlaneOptions& options);
 
 /// Cleans the Poisson surface (V, F, optional C and N) up to the sheet. BadInput for an empty
