@@ -81,45 +81,41 @@ TEST(SurfaceMesher, PoissonSurfaceFollowsTheSheetAndEndsAtItsEdge) {
   EXPECT_TRUE(std::filesystem::exists(result->logFile));
 }
 
-TEST(SurfaceMesher, TrimRemovesFacesFarFromThePoints) {
-  // A 2 × 1 strip of two squares, points over the left square only.
-  mesh::TriangleMesh surface;
-  surface.V.resize(6, 3);
-  surface.V << 0, 0, 0, 1, 0, 0, 2, 0, 0, 0, 1, 0, 1, 1, 0, 2, 1, 0;
-  surface.F.resize(4, 3);
-  surface.F << 0, 1, 4, 0, 4, 3, 1, 2, 5, 1, 5, 4;
-  mesh::TriangleMesh cloud;
-  cloud.V.resize(121, 3);
-  for (int i = 0; i <= 10; ++i) {
-    for (int j = 0; j <= 10; ++j) cloud.V.row(i * 11 + j) << 0.1 * i, 0.1 * j, 0.0;
+// A 2 × 1 strip of two squares, and points 0.1 apart over the left square only.
+struct TwoSquareStrip {
+  mesh::TriangleMesh surface, cloud;
+  TwoSquareStrip() {
+    surface.V.resize(6, 3);
+    surface.V << 0, 0, 0, 1, 0, 0, 2, 0, 0, 0, 1, 0, 1, 1, 0, 2, 1, 0;
+    surface.F.resize(4, 3);
+    surface.F << 0, 1, 4, 0, 4, 3, 1, 2, 5, 1, 5, 4;
+    cloud.V.resize(121, 3);
+    for (int i = 0; i <= 10; ++i) {
+      for (int j = 0; j <= 10; ++j) cloud.V.row(i * 11 + j) << 0.1 * i, 0.1 * j, 0.0;
+    }
   }
-  PointTrimOptions trim;
-  const auto out = trimToPoints(surface, cloud, 0.1, trim);
+};
+
+TEST(SurfaceMesher, TrimRemovesFacesFarFromThePoints) {
+  const TwoSquareStrip strip;
+  const auto out = trimToPoints(strip.surface, strip.cloud, 0.1, PointTrimOptions{});
   EXPECT_EQ(out.F.rows(), 2);
   EXPECT_EQ(out.V.rows(), 4);
   EXPECT_LE(out.V.col(0).maxCoeff(), 1.0);
 }
 
 TEST(SurfaceMesher, TheDensityTestCutsWhereOnlyLonePointsAre) {
-  // The strip of TrimRemovesFacesFarFromThePoints, with a lone point on each of the right
-  // square's two outer corners: the distance test keeps the right square; a density test of 3
-  // points within 4 spacings cuts it (one point there), and without one (the default) it stays.
-  mesh::TriangleMesh surface;
-  surface.V.resize(6, 3);
-  surface.V << 0, 0, 0, 1, 0, 0, 2, 0, 0, 0, 1, 0, 1, 1, 0, 2, 1, 0;
-  surface.F.resize(4, 3);
-  surface.F << 0, 1, 4, 0, 4, 3, 1, 2, 5, 1, 5, 4;
-  mesh::TriangleMesh cloud;
-  cloud.V.resize(123, 3);
-  for (int i = 0; i <= 10; ++i) {
-    for (int j = 0; j <= 10; ++j) cloud.V.row(i * 11 + j) << 0.1 * i, 0.1 * j, 0.0;
-  }
-  cloud.V.row(121) << 2, 0, 0;
-  cloud.V.row(122) << 2, 1, 0;
+  // A lone point on each of the right square's two outer corners: the distance test keeps the
+  // right square; a density test of 3 points within 4 spacings cuts it (one point there), and
+  // without one (the default) it stays.
+  TwoSquareStrip strip;
+  strip.cloud.V.conservativeResize(123, 3);
+  strip.cloud.V.row(121) << 2, 0, 0;
+  strip.cloud.V.row(122) << 2, 1, 0;
   PointTrimOptions trim;
-  EXPECT_EQ(trimToPoints(surface, cloud, 0.1, trim).F.rows(), 4);
+  EXPECT_EQ(trimToPoints(strip.surface, strip.cloud, 0.1, trim).F.rows(), 4);
   trim.minNeighbours = 3;
-  const auto cut = trimToPoints(surface, cloud, 0.1, trim);
+  const auto cut = trimToPoints(strip.surface, strip.cloud, 0.1, trim);
   EXPECT_EQ(cut.F.rows(), 2);
   EXPECT_LE(cut.V.col(0).maxCoeff(), 1.0);
 }
