@@ -293,17 +293,21 @@ TEST(SheetCleanup, SplitsBowTiesAndCutsAHandle) {
   EXPECT_FALSE(cleanUpSheet(torus, o).isOk());
 }
 
+// Appends `piece`'s vertices and faces to `all` (colours and normals are the caller's).
+void appendMesh(mesh::TriangleMesh& all, const mesh::TriangleMesh& piece) {
+  const auto offset = int(all.V.rows());
+  all.V.conservativeResize(all.V.rows() + piece.V.rows(), 3);
+  all.V.bottomRows(piece.V.rows()) = piece.V;
+  all.F.conservativeResize(all.F.rows() + piece.F.rows(), 3);
+  all.F.bottomRows(piece.F.rows()) = piece.F.array() + offset;
+}
+
 TEST(SheetCleanup, ReportsTheAreaOfTheLargestPieceItDrops) {
   // A 40 × 40 mm sheet, a 20 × 20 mm flap not joined to it (10 mm above, off to the side) and a
   // 10 × 10 mm scrap, all bright: the sheet stays, and the report gives both areas exactly.
   mesh::TriangleMesh all = test::planeGrid(20, 40.0);
   for (const auto& [size, z, x0] : {std::tuple{10.0, 0.0, -20.0}, std::tuple{20.0, 10.0, 50.0}}) {
-    const mesh::TriangleMesh piece = test::planeGrid(10, size, z, x0);
-    const auto offset = int(all.V.rows());
-    all.V.conservativeResize(all.V.rows() + piece.V.rows(), 3);
-    all.V.bottomRows(piece.V.rows()) = piece.V;
-    all.F.conservativeResize(all.F.rows() + piece.F.rows(), 3);
-    all.F.bottomRows(piece.F.rows()) = piece.F.array() + offset;
+    appendMesh(all, test::planeGrid(10, size, z, x0));
   }
   all.N = mesh::vertexNormals(all.V, all.F);
   all.C.setConstant(all.V.rows(), 3, std::uint8_t(200));
@@ -335,9 +339,8 @@ TEST(SheetCleanup, TheTableIsThePlaneUnderTheSheetNotItsDarkMargin) {
   // Velvet with few points: a dark 100 × 100 mm table (2401 vertices, a quarter of the dark
   // ones) at z = 0, and over it a sheet at z = 5 whose burnt margin, a dark ring 13 mm wide, is
   // flat and holds almost three times as many dark vertices; inside the margin the sheet sags
-  // to z = 2. The plane with most dark
-  // vertices is the margin's, but the table lies under it: the table is the plane at z = 0, and
-  // the whole sheet stays.
+  // to z = 2. The plane with most dark vertices is the margin's, but the table lies under it:
+  // the table is the plane at z = 0, and the whole sheet stays.
   mesh::TriangleMesh all = test::planeGrid(120, 100.0, 5.0);
   const auto sheetVertices = all.V.rows();
   all.C.setConstant(sheetVertices, 3, std::uint8_t(200));
@@ -354,13 +357,10 @@ TEST(SheetCleanup, TheTableIsThePlaneUnderTheSheetNotItsDarkMargin) {
   }
   const mesh::TriangleMesh table = test::planeGrid(48, 100.0, 0.0);
   ASSERT_GT(dark, 2.5 * double(table.V.rows()));
-  all.V.conservativeResize(sheetVertices + table.V.rows(), 3);
-  all.V.bottomRows(table.V.rows()) = table.V;
+  const auto sheetFaces = all.F.rows();
+  appendMesh(all, table);
   all.C.conservativeResize(all.V.rows(), 3);
   all.C.bottomRows(table.V.rows()).setConstant(std::uint8_t(20));
-  const auto sheetFaces = all.F.rows();
-  all.F.conservativeResize(sheetFaces + table.F.rows(), 3);
-  all.F.bottomRows(table.F.rows()) = table.F.array() + int(sheetVertices);
   all.N = mesh::vertexNormals(all.V, all.F);
 
   const double h = 100.0 / 120;
