@@ -64,8 +64,9 @@ int main(int argc, char** argv) {
   if (!cleaned) return fail(cleaned.error().message);
   const auto& r = cleaned->report;
   std::printf("max gap area %.0f spacings², point spacing %.4f\n", options.trim.maxGapAreaSpacings, surface->pointSpacing);
-  std::printf("Poisson %lld faces, %lld after the trim, %.1f s\n", static_cast<long long>(surface->poissonFaces),
-              static_cast<long long>(surface->mesh.F.rows()), surface->seconds);
+  std::printf("Poisson depth %d, %lld faces, %lld after the trim, %.1f s; %lld stray points left out\n", surface->depth,
+              static_cast<long long>(surface->poissonFaces), static_cast<long long>(surface->mesh.F.rows()),
+              surface->seconds, static_cast<long long>(surface->strayPoints));
   std::printf("clean-up: %lld table faces, %d stray pieces (%lld faces, the largest %.0f against the sheet's %.0f units²), "
               "holes %d filled, %d kept; sheet %lld triangles\n",
               static_cast<long long>(r.tableFaces), r.strayComponents, static_cast<long long>(r.strayFaces),

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <random>
@@ -79,6 +80,55 @@ TEST(SurfaceMesher, PoissonSurfaceFollowsTheSheetAndEndsAtItsEdge) {
   EXPECT_EQ(components, 1);
   EXPECT_EQ(m.C.rows(), m.V.rows());
   EXPECT_TRUE(std::filesystem::exists(result->logFile));
+}
+
+TEST(SurfaceMesher, TheRobustBoxLeavesOutOnlyPointsFarOffTheScene) {
+  // A 100 × 80 sheet of 8000 points 0–5 mm high, 20 points at 12 mm (0.25 %, a fold's
+  // flap) and 5 stray points 300 mm off.
+  Eigen::MatrixX3d V(8025, 3);
+  for (int i = 0; i < 8000; ++i) V.row(i) << (i % 100) * 1.0, (i / 100) * 1.0, (i % 7) * 5.0 / 6;
+  for (int i = 0; i < 20; ++i) V.row(8000 + i) << 10 + i, 10, 12;
+  for (int i = 0; i < 5; ++i) V.row(8020 + i) << 400 + i, -300, 200;
+  const std::vector<char> inside = insideRobustBox(V, 0.005, 0.1);
+  for (int i = 0; i < 8020; ++i) ASSERT_TRUE(inside[std::size_t(i)]) << "point " << i;
+  for (int i = 8020; i < 8025; ++i) EXPECT_FALSE(inside[std::size_t(i)]) << "point " << i;
+  // The flap is above the 99.5 % height (5 mm); the margin of 0.1 × 99 mm keeps it.
+  const std::vector<char> noMargin = insideRobustBox(V, 0.005, 0.0);
+  EXPECT_FALSE(noMargin[8000]);
+  // Quantile 0 spans every point.
+  const std::vector<char> all = insideRobustBox(V, 0.0, 0.0);
+  EXPECT_EQ(std::count(all.begin(), all.end(), 1), 8025);
+}
+
+TEST(SurfaceMesher, StrayPointsFarOffDoNotSetThePoissonVoxel) {
+  if (!programAvailable("colmap")) GTEST_SKIP() << "colmap is not installed";
+  recto::test::TempDir dir;
+  const double r = 30;
+  mesh::TriangleMesh cloud = wavySheet(r, 20000, 0.05, 7);
+  const Eigen::Index n = cloud.V.rows();
+  cloud.V.conservativeResize(n + 10, 3);
+  cloud.N.conservativeResize(n + 10, 3);
+  cloud.C.conservativeResize(n + 10, 3);
+  for (int i = 0; i < 10; ++i) {
+    cloud.V.row(n + i) << 600.0 + i, -400.0, 300.0;
+    cloud.N.row(n + i) << 0, 0, 1;
+    cloud.C.row(n + i) << 20, 20, 20;
+  }
+  SurfaceMeshOptions options;
+  options.threads = 2;
+  auto result = meshPointCloud(cloud, dir.path(), options);
+  ASSERT_TRUE(result.isOk()) << result.error().message;
+  EXPECT_EQ(result->strayPoints, 10);
+  // The sheet's own depth: a voxel of 1.5 spacings over its cube of 1.1 × 60 mm, spacing 0.21.
+  const double spacing = 2 * r / std::sqrt(20000.0) * 0.5;
+  EXPECT_EQ(result->depth, int(std::ceil(std::log2(1.1 * 2 * r / (1.5 * spacing)))));
+  EXPECT_LT(result->mesh.V.col(0).maxCoeff(), r + 4 * result->pointSpacing);
+  // With every point kept, the cube spans the strays and the depth is another.
+  options.outlierQuantile = 0;
+  auto all = meshPointCloud(cloud, dir.path() / "all", options);
+  ASSERT_TRUE(all.isOk()) << all.error().message;
+  EXPECT_EQ(all->strayPoints, 0);
+  EXPECT_NE(all->depth, result->depth);
 }
 
 // A 2 × 1 strip of two squares, and points 0.1 apart over the left square only.

@@ -165,7 +165,36 @@ Status SurfaceMeshOptions::Check() const {
   }
   if (!(pointWeight >= 0)) return Error{ErrorCode::BadInput, "SurfaceMeshOptions.pointWeight must not be negative"};
   if (threads < 0) return Error{ErrorCode::BadInput, "SurfaceMeshOptions.threads must not be negative"};
+  if (!(outlierQuantile >= 0 && outlierQuantile < 0.5) || !(outlierMargin >= 0)) {
+    return Error{ErrorCode::BadInput, "SurfaceMeshOptions.outlierQuantile must be in [0, 0.5), outlierMargin not negative"};
+  }
   return trim.Check();
+}
+
+std::vector<char> insideRobustBox(const Eigen::MatrixX3d& points, double quantile, double margin) {
+  const auto n = std::size_t(points.rows());
+  std::vector<char> inside(n, 1);
+  if (n == 0) return inside;
+  Eigen::Vector3d low, high;
+  std::vector<double> values(n);
+  for (int k = 0; k < 3; ++k) {
+    for (std::size_t i = 0; i < n; ++i) values[i] = points(Eigen::Index(i), k);
+    const auto at = [&](double q) {
+      const auto r = std::size_t(std::llround(q * double(n - 1)));
+      std::nth_element(values.begin(), values.begin() + std::ptrdiff_t(r), values.end());
+      return values[r];
+    };
+    low(k) = at(quantile);
+    high(k) = at(1 - quantile);
+  }
+  const double pad = margin * (high - low).maxCoeff();
+  low.array() -= pad;
+  high.array() += pad;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3d p = points.row(Eigen::Index(i)).transpose();
+    inside[i] = char((p.array() >= low.array()).all() && (p.array() <= high.array()).all());
+  }
+  return inside;
 }
 
 double medianPointSpacing(const Eigen::MatrixX3d& points) {
@@ -263,8 +292,17 @@ Result<SurfaceMeshResult> meshPointCloud(const mesh::TriangleMesh& cloud, const 
     return Error{ErrorCode::BadInput, "the point cloud has only " + std::to_string(cloud.V.rows()) +
                                           " points; a surface needs thousands"};
   }
-  const double spacing = medianPointSpacing(cloud.V);
-  const double extent = (cloud.V.colwise().maxCoeff() - cloud.V.colwise().minCoeff()).maxCoeff();
+  const std::vector<char> inside = insideRobustBox(cloud.V, options.outlierQuantile, options.outlierMargin);
+  std::vector<Eigen::Index> kept;
+  for (std::size_t i = 0; i < inside.size(); ++i) {
+    if (inside[i]) kept.push_back(Eigen::Index(i));
+  }
+  mesh::TriangleMesh points;
+  points.V = cloud.V(kept, Eigen::all);
+  points.N = cloud.N(kept, Eigen::all);
+  if (cloud.C.rows() == cloud.V.rows()) points.C = cloud.C(kept, Eigen::all);
+  const double spacing = medianPointSpacing(points.V);
+  const double extent = (points.V.colwise().maxCoeff() - points.V.colwise().minCoeff()).maxCoeff();
   if (!(spacing > 0) || !(extent > 0)) {
     return Error{ErrorCode::BadInput, "the point cloud has no extent (all points coincide)"};
   }
@@ -281,7 +319,7 @@ Result<SurfaceMeshResult> meshPointCloud(const mesh::TriangleMesh& cloud, const 
   const fs::path logFile = workFolder / "log" / "poisson.log";
   fs::remove(output, ec);
   context.progress(0.0, "writing points");
-  if (auto s = writeOrientedPly(input, cloud); !s) return s.error();
+  if (auto s = writeOrientedPly(input, points); !s) return s.error();
   if (context.stopRequested()) return Error{ErrorCode::Cancelled, "meshing cancelled"};
 
   ChildProcessOptions child = detail::colmapChild(
@@ -319,8 +357,9 @@ Result<SurfaceMeshResult> meshPointCloud(const mesh::TriangleMesh& cloud, const 
   result.pointSpacing = spacing;
   result.depth = depth;
   result.poissonFaces = poisson->F.rows();
+  result.strayPoints = cloud.V.rows() - points.V.rows();
   result.logFile = logFile;
-  result.mesh = trimToPoints(*poisson, cloud, spacing, options.trim);
+  result.mesh = trimToPoints(*poisson, points, spacing, options.trim);
   if (result.mesh.F.rows() == 0) {
     return Error{ErrorCode::BadInput, "the Poisson surface lies nowhere near the points (" +
                                           std::to_string(result.poissonFaces) +
@@ -328,7 +367,8 @@ Result<SurfaceMeshResult> meshPointCloud(const mesh::TriangleMesh& cloud, const 
   }
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   log::info("reconstruct", "Poisson depth " + std::to_string(depth) + ": " + std::to_string(result.poissonFaces) +
-                               " faces, " + std::to_string(result.mesh.F.rows()) + " after trimming");
+                               " faces, " + std::to_string(result.mesh.F.rows()) + " after trimming; " +
+                               std::to_string(result.strayPoints) + " stray points left out");
   context.progress(1.0, "meshing done");
   return result;
 }

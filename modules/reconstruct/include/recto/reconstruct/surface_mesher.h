@@ -13,6 +13,7 @@
 /// input points instead, which does not depend on PoissonRecon's sampling-density estimate.
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "recto/core/job_context.h"
 #include "recto/core/result.h"
@@ -60,6 +61,11 @@ struct SurfaceMeshOptions {
   double voxelSpacings = 1.5;
   /// Screening weight: how strongly the surface is pulled through the points (default 1).
   double pointWeight = 1.0;
+  /// Points outside the box of their outlierQuantile and 1 − outlierQuantile coordinates,
+  /// enlarged on every side by outlierMargin × its longest side, are stray and left out (default
+  /// 0.005 and 0.1; quantile 0: none). PoissonRecon's cube spans every point, so on the crumpled
+  /// folio's cloud a few stray points 300 mm off set its voxel at 0.7 mm instead of 0.45 mm.
+  double outlierQuantile = 0.005, outlierMargin = 0.1;
   /// Threads for PoissonRecon (default 0: all cores).
   int threads = 0;
   /// Trimming of the Poisson surface.
@@ -73,6 +79,7 @@ struct SurfaceMeshResult {
   double pointSpacing = 0;   ///< median nearest-neighbour distance of the cloud, its units
   int depth = 0;             ///< octree depth used
   Eigen::Index poissonFaces = 0;  ///< faces before trimming
+  Eigen::Index strayPoints = 0;   ///< left out as outside the box of the points (outlierQuantile)
   std::filesystem::path logFile;  ///< COLMAP's output
   double seconds = 0;
 };
@@ -80,6 +87,10 @@ struct SurfaceMeshResult {
 /// Median distance from a point to its nearest neighbour (over a sample of up to 20,000
 /// points), in the cloud's units; 0 for fewer than two distinct points.
 double medianPointSpacing(const Eigen::MatrixX3d& points);
+
+/// Per point, whether it lies inside the box of the points' `quantile` and 1 − `quantile`
+/// coordinates along each axis, enlarged on every side by `margin` × the box's longest side.
+std::vector<char> insideRobustBox(const Eigen::MatrixX3d& points, double quantile, double margin);
 
 /// Removes faces of `surface` that lie far from the input points or where they are sparse, but
 /// not small gaps enclosed by kept faces (see PointTrimOptions), then the vertices no face
