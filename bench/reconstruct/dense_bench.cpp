@@ -3,7 +3,7 @@
 // against the true sheet (median and 95th percentile distance, normals, coverage). With
 // --model, the cameras and sparse points are a run's sparse/ instead (in the run's frame, so
 // there is no accuracy report; bench_remesh and bench_reconstruct_eval measure the result).
-//   bench_dense FOLIO [--runs N] [--threads N] [--max-image-size PX] [--iterations N] [--min-consistent N] [--window-radius PX] [--window-step PX] [--bilateral SIGMA]
+//   bench_dense FOLIO [--runs N] [--threads N] [--max-image-size PX] [--iterations N] [--min-consistent N] [--min-consistent-hidden N] [--window-radius PX] [--window-step PX] [--bilateral SIGMA]
 //               [--model DIR] [--ply OUT.ply]
 #include <sys/resource.h>
 
@@ -20,18 +20,20 @@
 #include "recto/mesh/mesh_io.h"
 #include "recto/reconstruct/colmap_model.h"
 #include "recto/reconstruct/dense_stereo.h"
+#include "recto/reconstruct/dense_views.h"
 
 namespace fs = std::filesystem;
 
 int main(int argc, char** argv) {
   recto::keepFreedMemoryForReuse();  // as the product's mains do: timings match the tools
   if (argc < 2) {
-    std::fprintf(stderr, "usage: bench_dense FOLIO [--runs N] [--threads N] [--max-image-size PX] [--iterations N] [--min-consistent N] [--window-radius PX] [--window-step PX] [--bilateral SIGMA] [--model DIR] [--ply OUT]\n");
+    std::fprintf(stderr, "usage: bench_dense FOLIO [--runs N] [--threads N] [--max-image-size PX] [--iterations N] [--min-consistent N] [--min-consistent-hidden N] [--window-radius PX] [--window-step PX] [--bilateral SIGMA] [--neighbours N] [--best-views N] [--source-cost-cap C] [--model DIR] [--ply OUT] [--print-plans 1]\n");
     return 2;
   }
   const fs::path folio = argv[1];
   int runs = 1;
   std::string ply;
+  bool printPlans = false;
   fs::path modelFolder = folio / "truth";
   recto::reconstruct::DenseOptions options;
   options.threads = 2;
@@ -45,8 +47,13 @@ int main(int argc, char** argv) {
     else if (a == "--window-radius") options.windowRadius = std::atoi(argv[i + 1]);
     else if (a == "--window-step") options.windowStep = std::atoi(argv[i + 1]);
     else if (a == "--bilateral") options.bilateralSigmaGrey = std::atof(argv[i + 1]);
+    else if (a == "--min-consistent-hidden") options.minConsistentViewsWhereHidden = std::atoi(argv[i + 1]);
+    else if (a == "--neighbours") options.neighbourViews = std::atoi(argv[i + 1]);
+    else if (a == "--source-cost-cap") options.sourceCostCap = std::atof(argv[i + 1]);
+    else if (a == "--best-views") options.bestViews = std::atoi(argv[i + 1]);
     else if (a == "--model") modelFolder = argv[i + 1];
     else if (a == "--ply") ply = argv[i + 1];
+    else if (a == "--print-plans") printPlans = std::atoi(argv[i + 1]) != 0;
     else { std::fprintf(stderr, "bench_dense: unknown option %s\n", a.c_str()); return 2; }
   }
   auto model = recto::reconstruct::readColmapModel(modelFolder);
@@ -55,6 +62,14 @@ int main(int argc, char** argv) {
   if (!model || !truth) {
     std::fprintf(stderr, "bench_dense: %s\n", (!model ? model.error() : truth.error()).message.c_str());
     return 1;
+  }
+  if (printPlans) {
+    const auto plans = recto::reconstruct::planDenseViews(*model, options.neighbourViews, options.minTriangulationAngleDeg);
+    for (std::size_t i = 0; i < plans.size(); ++i) {
+      std::printf("%s: depth %.0f-%.0f, sources", model->cameras[i].imageName.c_str(), plans[i].minDepth, plans[i].maxDepth);
+      for (int s : plans[i].sources) std::printf(" %s", model->cameras[std::size_t(s)].imageName.c_str());
+      std::printf("\n");
+    }
   }
   std::vector<double> walls;
   for (int r = 0; r < runs; ++r) {
@@ -82,6 +97,7 @@ int main(int argc, char** argv) {
       if (auto w = recto::reconstruct::writeDenseCloudPly(ply, *cloud); !w) std::fprintf(stderr, "bench_dense: %s\n", w.error().message.c_str());
     }
   }
+  if (walls.empty()) return 0;  // --runs 0: the plans only
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
   std::sort(walls.begin(), walls.end());

@@ -1,5 +1,6 @@
 // Dense stereo on analytic scenes: a randomly textured plane seen by four pinhole cameras must
-// come back at the plane's depth with the plane's normal; neighbour views follow the documented
+// come back at the plane's depth with the plane's normal, up to a sheet's edge over velvet and
+// under a plate that hides the floor from two of the cameras; neighbour views follow the documented
 // baseline rule; bad input gives a clear Status.
 #include <gtest/gtest.h>
 
@@ -104,7 +105,7 @@ TEST(DenseStereo, TexturedPlaneComesBackAtItsDepthAndNormal) {
   for (Eigen::Index i = 0; i < n; ++i) {
     heights.push_back(std::abs(cloud->points(i, 2)));
     angles.push_back(std::acos(std::clamp(cloud->normals(i, 2), -1.0, 1.0)) * 180 / std::numbers::pi);
-    EXPECT_GE(cloud->views(i), 1 + options.minConsistentViews);
+    EXPECT_GE(cloud->views(i), 1 + std::min(options.minConsistentViews, options.minConsistentViewsWhereHidden));
   }
   std::sort(heights.begin(), heights.end());
   std::sort(angles.begin(), angles.end());
@@ -163,8 +164,70 @@ TEST(DenseStereo, SheetEdgeOverDarkVelvetKeepsItsDepthUpToTheEdge) {
   // inside (the sheet's edge, at its plane, matches well in a window that is mostly velvet).
   EXPECT_LT(floating, 0.25 * inside);
   // And it keeps its depth up to the edge: the four columns (6 mm, 4 pixels) along it hold
-  // at least 60 % of the inside's density each.
-  for (int c = 0; c < 4; ++c) EXPECT_GT(onSheet[std::size_t(c)], 0.6 * inside) << "column " << c;
+  // at least half the inside's density each. Measured: the outermost 0.53 with each source's
+  // cost capped (DenseOptions::sourceCostCap 0.6), 0.66 without; on the crumpled folio the cap
+  // gave the sheet's true left edge more points (76 % of its first millimetre against 72 %).
+  for (int c = 0; c < 4; ++c) EXPECT_GT(onSheet[std::size_t(c)], 0.5 * inside) << "column " << c;
+}
+
+// Under a fold's flap: an opaque textured plate over y ≥ 0 at half the cameras' height hides
+// the floor's strip −65 < y < 45 from the two cameras at y ≈ 65 (their rays to it cross the
+// plate), while the two at y ≈ −45 see it under the plate's edge. A pixel there has one source
+// that agrees, and the others see the nearer plate: it is hidden from them, not wrong.
+TEST(DenseStereo, FloorThatOnlyTwoViewsSeeUnderAPlateComesBack) {
+  constexpr double kPlate = 300;
+  recto::test::TempDir dir;
+  SparseModel model = planeModel();
+  for (const Camera& c : model.cameras) {
+    renderScene(c, dir / c.imageName, [&](const Eigen::Vector3d& o, const Eigen::Vector3d& d) {
+      const Eigen::Vector3d plate = o + ((kPlate - o.z()) / d.z()) * d;
+      if (plate.y() >= 0) return planeTexture(plate.x() + 1000, plate.y());
+      const Eigen::Vector3d floor = o + (-o.z() / d.z()) * d;
+      return planeTexture(floor.x(), floor.y());
+    });
+    if (HasFatalFailure()) return;
+  }
+  // Sparse points on both surfaces set each view's depth range (the plate is at half the depth).
+  for (int i = -4; i <= 4; ++i) {
+    for (int j = -4; j <= 4; ++j) {
+      SparsePoint p;
+      p.id = std::int64_t(model.points.size()) + 1;
+      p.position = j > 0 ? Eigen::Vector3d(30.0 * i, 30.0 * j, kPlate) : Eigen::Vector3d(30.0 * i, 30.0 * j, 0);
+      model.points.push_back(p);
+    }
+  }
+  // Floor points per mm² in the strip and where all four cameras see the floor (y < −65).
+  auto floorDensity = [](const DenseCloud& cloud, double y0, double y1) {
+    int n = 0;
+    for (Eigen::Index i = 0; i < cloud.points.rows(); ++i) {
+      const Eigen::Vector3d p = cloud.points.row(i).transpose();
+      if (std::abs(p.x()) < 60 && p.y() > y0 && p.y() < y1 && std::abs(p.z()) < 1) ++n;
+    }
+    return n / (120 * (y1 - y0));
+  };
+  DenseOptions options;
+  options.neighbourViews = 3;
+  auto cloud = denseStereo(model, dir.path(), options);
+  ASSERT_TRUE(cloud.isOk()) << cloud.error().message;
+  const double open = floorDensity(*cloud, -120, -75), hidden = floorDensity(*cloud, -50, 30);
+  // Nothing between the surfaces: points under the plate are on the floor.
+  int between = 0;
+  for (Eigen::Index i = 0; i < cloud->points.rows(); ++i) {
+    const Eigen::Vector3d p = cloud->points.row(i).transpose();
+    if (std::abs(p.x()) < 60 && p.y() > -50 && p.y() < 30 && p.z() > 2 && p.z() < kPlate - 2) ++between;
+  }
+  options.minConsistentViewsWhereHidden = options.minConsistentViews;
+  auto strict = denseStereo(model, dir.path(), options);
+  ASSERT_TRUE(strict.isOk()) << strict.error().message;
+  const double strictHidden = floorDensity(*strict, -50, 30);
+  std::cout << "floor points per mm²: open " << open << ", under the plate " << hidden << " (" << strictHidden
+            << " with two agreeing views required); " << between << " between the floor and the plate\n";
+  ASSERT_GT(open, 0.2);  // a 1.5 mm footprint: 0.44 per mm² at most
+  // Measured: 0.46 of the open floor's density; 0.13 when every source's cost counted in
+  // full (sourceCostCap 2), and none with two agreeing views required.
+  EXPECT_GT(hidden, 0.3 * open);
+  EXPECT_LT(strictHidden, 0.1 * open);
+  EXPECT_LT(between, 0.05 * hidden * 120 * 80);
 }
 
 TEST(DenseStereo, PlyRoundTripKeepsPointsNormalsColoursAndViews) {
@@ -215,6 +278,27 @@ TEST(DenseViews, SourcesFollowTheBaselineRuleAndDepthComesFromTheGeometry) {
   EXPECT_EQ(plans[0].sources, (std::vector<int>{3, 2}));
 }
 
+TEST(DenseViews, ASourceAtTheReferencesResolutionBeatsACoarserOne) {
+  // A close-up 300 mm over a patch of sparse points; an overview 960 mm away (20° off, pixels
+  // 3.2 times as large) and a second close-up (15° off, the same resolution). Both angles are
+  // past 10°, so without the resolution weight they would tie and the overview, listed first,
+  // would win.
+  SparseModel model;
+  const Eigen::Vector3d target(0, 0, 0);
+  model.cameras.push_back(test::lookAt({0, 0, 300}, target, 500, 400, 300, 1));
+  model.cameras.push_back(test::lookAt({0, 330, 900}, target, 500, 400, 300, 2));
+  model.cameras.push_back(test::lookAt({80, 0, 290}, target, 500, 400, 300, 3));
+  for (int i = -4; i <= 4; ++i) {
+    for (int j = -4; j <= 4; ++j) {
+      SparsePoint p;
+      p.position = Eigen::Vector3d(10.0 * i, 10.0 * j, 0);
+      model.points.push_back(p);
+    }
+  }
+  const auto plans = planDenseViews(model, 2, 3.0);
+  EXPECT_EQ(plans[0].sources, (std::vector<int>{2, 1}));
+}
+
 class DenseStereoBadInput : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -263,6 +347,12 @@ TEST_F(DenseStereoBadInput, BadOptionsAreRejected) {
   EXPECT_EQ(result.error().code, ErrorCode::BadInput);
   options = DenseOptions{};
   options.minConsistentViews = 5;  // more than the 4 source views
+  EXPECT_FALSE(options.Check().isOk());
+  options = DenseOptions{};
+  options.sourceCostCap = options.maxMatchingCost;  // every pixel would pass the cost test
+  EXPECT_FALSE(options.Check().isOk());
+  options = DenseOptions{};
+  options.minConsistentViewsWhereHidden = -1;
   EXPECT_FALSE(options.Check().isOk());
   EXPECT_TRUE(DenseOptions{}.Check().isOk());
 }

@@ -60,6 +60,9 @@ DenseCloud fuseDepthMaps(const std::vector<StereoImage>& images, const std::vect
         const Eigen::Vector3d normal = refRt * map.normal[p].cast<double>();
         FusedSample sample{world, normal, Eigen::Vector3d::Zero(), 1};
         for (int ch = 0; ch < 3; ++ch) sample.colour(ch) = ref.rgb[3 * p + ch];
+        // Sources whose depth there is another surface: nearer (it hides the point) or farther
+        // (the source sees through the point, which is then not on a surface).
+        int hiding = 0, seeingThrough = 0;
         for (int s : plans[r].sources) {
           const DepthMap& other = maps[std::size_t(s)];
           if (other.width == 0) continue;
@@ -71,7 +74,11 @@ DenseCloud fuseDepthMaps(const std::vector<StereoImage>& images, const std::vect
           if (qx < 0 || qy < 0 || qx >= other.width || qy >= other.height) continue;
           const std::size_t sp = std::size_t(qy) * other.width + qx;
           const double sourceDepth = other.depth[sp];
-          if (sourceDepth <= 0 || std::abs(inSource.z() - sourceDepth) > options.maxDepthRelError * sourceDepth) continue;
+          if (sourceDepth <= 0) continue;
+          if (std::abs(inSource.z() - sourceDepth) > options.maxDepthRelError * sourceDepth) {
+            ++(sourceDepth < inSource.z() ? hiding : seeingThrough);
+            continue;
+          }
           const Eigen::Vector3d sourceNormal = src.R.transpose() * other.normal[sp].cast<double>();
           if (sourceNormal.dot(normal) < cosMaxNormal) continue;
           const Eigen::Vector3d sourceWorld =
@@ -83,7 +90,9 @@ DenseCloud fuseDepthMaps(const std::vector<StereoImage>& images, const std::vect
           for (int ch = 0; ch < 3; ++ch) sample.colour(ch) += src.rgb[3 * sp + ch];
           ++sample.views;
         }
-        if (sample.views - 1 < options.minConsistentViews) continue;
+        const int agreeing = sample.views - 1;
+        const bool hidden = hiding > 0 && seeingThrough == 0 && agreeing >= options.minConsistentViewsWhereHidden;
+        if (agreeing < options.minConsistentViews && !hidden) continue;
         sample.position /= sample.views;
         sample.colour /= sample.views;
         sample.normal.normalize();

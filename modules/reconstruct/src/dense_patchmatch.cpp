@@ -68,7 +68,8 @@ class PatchMatcher {
         maxDepth_(float(maxDepth)),
         radius_(options.windowRadius),
         step_(options.windowStep),
-        bestViews_(std::max(1, std::min<int>(options.bestViews, int(sources.size())))) {
+        bestViews_(std::max(1, std::min<int>(options.bestViews, int(sources.size())))),
+        sourceCostCap_(float(options.sourceCostCap)) {
     for (int d = -radius_; d <= radius_; d += step_) offsets_.push_back(d);
     samples_ = int(offsets_.size() * offsets_.size());
     if (options.bilateralSigmaGrey > 0) {
@@ -168,7 +169,7 @@ class PatchMatcher {
       const float centred = sum2 - n * mean * mean;
       if (centred < n * kMinWindowSigma * kMinWindowSigma) continue;
       const float ncc = (cross - n * mean * window.mean) / std::sqrt(centred * window.centred);
-      costs[std::size_t(v)] = std::clamp(1.0f - ncc, 0.0f, 2.0f);
+      costs[std::size_t(v)] = std::clamp(1.0f - ncc, 0.0f, sourceCostCap_);
     }
     std::partial_sort(costs.begin(), costs.begin() + bestViews_, costs.begin() + views);
     float total = 0;
@@ -204,6 +205,7 @@ class PatchMatcher {
   const StereoImage& ref_;
   float minDepth_, maxDepth_;
   int radius_, step_, bestViews_;
+  float sourceCostCap_;
   std::vector<int> offsets_;
   int samples_ = 0;
   float greyFalloff_ = 0;              ///< 1/2σ² of the bilateral grey weight; 0: off

@@ -36,9 +36,12 @@ Status DenseOptions::Check() const {
   if (!(minTriangulationAngleDeg >= 0 && minTriangulationAngleDeg < 60)) return bad("minTriangulationAngleDeg must be 0 to 60");
   if (bestViews < 1) return bad("bestViews must be at least 1");
   if (!(maxMatchingCost > 0 && maxMatchingCost <= 2)) return bad("maxMatchingCost must be in (0, 2]");
+  // At or under maxMatchingCost the cap would let pixels that no source matches through.
+  if (!(sourceCostCap > maxMatchingCost && sourceCostCap <= 2)) return bad("sourceCostCap must be in (maxMatchingCost, 2]");
   if (minConsistentViews < 0 || minConsistentViews > neighbourViews) {
     return bad("minConsistentViews must be 0 to neighbourViews");
   }
+  if (minConsistentViewsWhereHidden < 0) return bad("minConsistentViewsWhereHidden must not be negative");
   if (!(maxDepthRelError > 0) || !(maxNormalAngleDeg > 0 && maxNormalAngleDeg <= 180) || !(maxReprojPx > 0)) {
     return bad("maxDepthRelError and maxReprojPx must be positive, maxNormalAngleDeg in (0, 180]");
   }

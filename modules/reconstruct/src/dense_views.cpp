@@ -43,6 +43,14 @@ double fallbackDepth(const std::vector<Camera>& cameras, std::size_t index) {
   return std::max(percentile(distances, 0.5), 1e-9);
 }
 
+// Weight of a source whose pixel covers `ratio` times the reference's at a sample (Goesele et
+// al. 2007): a coarser source adds less detail to the match, by 1/ratio; a finer one is as good
+// up to twice as fine, then its window shrinks to a few of the reference's pixels.
+double resolutionWeight(double ratio) {
+  if (ratio > 1) return 1 / ratio;
+  return ratio < 0.5 ? 2 * ratio : 1.0;
+}
+
 }  // namespace
 
 std::vector<DenseViewPlan> planDenseViews(const SparseModel& model, int count, double minTriangulationAngleDeg) {
@@ -56,7 +64,7 @@ std::vector<DenseViewPlan> planDenseViews(const SparseModel& model, int count, d
   for (std::size_t r = 0; r < cameras.size(); ++r) {
     const Camera& ref = cameras[r];
     std::vector<Eigen::Vector3d> samples;
-    std::vector<double> depths;
+    std::vector<double> depths;  // along the reference's axis, one per sample
     for (const SparsePoint& point : model.points) {
       double depth = 0;
       if (sees(ref, point.position, &depth)) {
@@ -70,6 +78,7 @@ std::vector<DenseViewPlan> planDenseViews(const SparseModel& model, int count, d
       plan.maxDepth = percentile(depths, 0.98) * 1.25;
     } else {
       samples.clear();
+      depths.clear();
       const double depth = fallbackDepth(cameras, r);
       plan.minDepth = 0.5 * depth;
       plan.maxDepth = 1.5 * depth;
@@ -83,20 +92,26 @@ std::vector<DenseViewPlan> planDenseViews(const SparseModel& model, int count, d
           const double x = (i + 0.5) * k.width / 16.0, y = (j + 0.5) * k.height / 12.0;
           const Eigen::Vector3d ray((x - k.width / 2.0) / f, (y - k.height / 2.0) / f, 1.0);
           samples.push_back(centre + Rt * (depth * ray));
+          depths.push_back(depth);
         }
       }
     }
     const Eigen::Vector3d refCentre = ref.centre();
+    const double refFocal = ref.intrinsics.focalLength();
     std::vector<std::pair<double, int>> scores;
     for (std::size_t s = 0; s < cameras.size(); ++s) {
       if (s == r) continue;
       const Eigen::Vector3d srcCentre = cameras[s].centre();
+      const double srcFocal = cameras[s].intrinsics.focalLength();
       double score = 0;
-      for (const Eigen::Vector3d& x : samples) {
-        if (!sees(cameras[s], x)) continue;
+      for (std::size_t i = 0; i < samples.size(); ++i) {
+        const Eigen::Vector3d& x = samples[i];
+        double srcDepth = 0;
+        if (!sees(cameras[s], x, &srcDepth)) continue;
         const double cosAngle = (refCentre - x).normalized().dot((srcCentre - x).normalized());
         const double angle = std::acos(std::clamp(cosAngle, -1.0, 1.0));
-        if (angle >= minAngle && angle <= maxAngle) score += std::min(1.0, angle / fullAngle);
+        if (angle < minAngle || angle > maxAngle) continue;
+        score += std::min(1.0, angle / fullAngle) * resolutionWeight((srcDepth / srcFocal) / (depths[i] / refFocal));
       }
       if (score > 0) scores.emplace_back(score, int(s));
     }

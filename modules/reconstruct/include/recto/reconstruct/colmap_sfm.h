@@ -44,7 +44,11 @@ struct SfmOptions {
   /// focal length from distance, and kept focal lengths put the synthetic crumpled set's
   /// cameras closer to their true places (centre RMS 18 → 10 mm); but EXIF focal lengths are
   /// rounded, and the sheet came out worse (75.6 % against 84.6 % within 1 mm, scale error
-  /// 1.7 % against 1.0 %), so refining stays the default.
+  /// 1.7 % against 1.0 %), so refining stays the default. Measured again with the chain of
+  /// 2026-12-24 (bench/reconstruct/README.md): centre RMS 4.0 against 8.2 mm, but the sheet no
+  /// better (89.4 % against 89.2 % within 1 mm, RMS 0.33 against 0.32 mm); and a real lens's
+  /// EXIF focal length is its nominal one, which at close focus is not its pinhole focal length
+  /// (sceaux-castle's EXIF prior is 5 % from its calibrated K).
   bool keepExifFocalLength = false;
   /// Fewer registered images than this is a failure (default 3).
   int minRegisteredImages = 3;

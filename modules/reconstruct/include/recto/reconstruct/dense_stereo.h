@@ -54,10 +54,19 @@ struct DenseOptions {
   /// Source costs averaged per hypothesis: the best `bestViews` of the source views (default 2),
   /// so a view that is occluded or sees a highlight does not spoil a good match.
   int bestViews = 2;
+  /// A source's cost counts at most this much (default 0.6, an NCC of 0.4; 2: no cap), so that
+  /// a source that sees another surface there, as the views from above see the flap over the
+  /// sheet under a fold, costs a pixel that the other best source matches well no more than a
+  /// poor match: its mean stays under maxMatchingCost when that source's cost is under 0.4.
+  double sourceCostCap = 0.6;
   /// Pixels whose final matching cost (1 − NCC, 0…2) is above this are dropped (default 0.5).
   double maxMatchingCost = 0.5;
   /// Geometric consistency: source depth maps that must agree with a pixel (default 2).
   int minConsistentViews = 2;
+  /// Fewer agreeing maps suffice (default 1) where some source sees a nearer surface there and
+  /// none sees through the point: the point is hidden from the others, e.g. the sheet under a
+  /// fold's flap, which only the views into the fold see. minConsistentViews or more: no exception.
+  int minConsistentViewsWhereHidden = 1;
   /// Agreement: relative depth difference (default 0.01), normal angle in degrees (default 10),
   /// forward-backward reprojection error in stereo pixels (default 1).
   double maxDepthRelError = 0.01, maxNormalAngleDeg = 10, maxReprojPx = 1.0;

@@ -8,8 +8,12 @@
 /// score is the sum, over the samples it also sees, of w(θ), θ the angle between the two
 /// viewing rays at the sample: w = 0 below `minTriangulationAngleDeg` (no depth information)
 /// and above 60° (the NCC window deforms too much to match), min(1, θ / 10°) between, so wider
-/// baselines are preferred up to 10° and equally good beyond. The `count` best-scoring views
-/// with a positive score are the sources, best first.
+/// baselines are preferred up to 10° and equally good beyond; times a resolution weight
+/// (Goesele et al. 2007) of the ratio q of the source's pixel footprint at the sample to the
+/// reference's: 1/q for a coarser source, 1 up to twice as fine, 2q for a finer one. Without
+/// it, a view into a fold lost its partner view into the fold, the one other view that sees
+/// under the flap, to the overviews, which see all of its samples at a third of its resolution.
+/// The `count` best-scoring views with a positive score are the sources, best first.
 ///
 /// Depth range: the 2nd to 98th percentile of the samples' depths, widened by a factor 1.25 on
 /// either side. Without sparse points the fallback depth is the median, over the other cameras,
