@@ -63,8 +63,13 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "bench_dense: %s\n", (!model ? model.error() : truth.error()).message.c_str());
     return 1;
   }
+  if (auto s = options.Check(); !s) {
+    std::fprintf(stderr, "bench_dense: %s\n", s.error().message.c_str());
+    return 2;
+  }
   if (printPlans) {
-    const auto plans = recto::reconstruct::planDenseViews(*model, options.neighbourViews, options.minTriangulationAngleDeg);
+    const auto plans = recto::reconstruct::planDenseViews(*model, options.neighbourViews, options.minTriangulationAngleDeg,
+                                                          options.maxImageSize);
     for (std::size_t i = 0; i < plans.size(); ++i) {
       std::printf("%s: depth %.0f-%.0f, sources", model->cameras[i].imageName.c_str(), plans[i].minDepth, plans[i].maxDepth);
       for (int s : plans[i].sources) std::printf(" %s", model->cameras[std::size_t(s)].imageName.c_str());

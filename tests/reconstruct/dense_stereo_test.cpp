@@ -101,11 +101,22 @@ TEST(DenseStereo, TexturedPlaneComesBackAtItsDepthAndNormal) {
   // one per voxel of that size, must cover most of what two cameras share.
   EXPECT_GT(n, 20000);
   ASSERT_GT(n, 0);
-  std::vector<double> heights, angles;
+  std::vector<double> heights, angles, oneAgreeing;
   for (Eigen::Index i = 0; i < n; ++i) {
     heights.push_back(std::abs(cloud->points(i, 2)));
     angles.push_back(std::acos(std::clamp(cloud->normals(i, 2), -1.0, 1.0)) * 180 / std::numbers::pi);
-    EXPECT_GE(cloud->views(i), 1 + std::min(options.minConsistentViews, options.minConsistentViewsWhereHidden));
+    EXPECT_GE(cloud->views(i), 1 + options.minConsistentViewsWhereHidden);
+    if (cloud->views(i) < 1 + options.minConsistentViews) oneAgreeing.push_back(heights.back());
+  }
+  // Nothing hides the plane: the points kept with one agreeing view (a source's wrong, nearer
+  // depth "hid" them) are few, and on the plane as well.
+  std::sort(oneAgreeing.begin(), oneAgreeing.end());
+  std::cout << oneAgreeing.size() << " points with one agreeing view";
+  if (!oneAgreeing.empty()) std::cout << ", |z| 95% " << oneAgreeing[oneAgreeing.size() * 95 / 100] << " mm";
+  std::cout << "\n";
+  EXPECT_LT(double(oneAgreeing.size()), 0.05 * double(n));
+  if (!oneAgreeing.empty()) {
+    EXPECT_LT(oneAgreeing[oneAgreeing.size() * 95 / 100], 1.5);
   }
   std::sort(heights.begin(), heights.end());
   std::sort(angles.begin(), angles.end());
@@ -163,11 +174,13 @@ TEST(DenseStereo, SheetEdgeOverDarkVelvetKeepsItsDepthUpToTheEdge) {
   // The sheet does not grow over the velvet: plain NCC put 59 points there per 88 of a column
   // inside (the sheet's edge, at its plane, matches well in a window that is mostly velvet).
   EXPECT_LT(floating, 0.25 * inside);
-  // And it keeps its depth up to the edge: the four columns (6 mm, 4 pixels) along it hold
-  // at least half the inside's density each. Measured: the outermost 0.53 with each source's
-  // cost capped (DenseOptions::sourceCostCap 0.6), 0.66 without; on the crumpled folio the cap
-  // gave the sheet's true left edge more points (76 % of its first millimetre against 72 %).
-  for (int c = 0; c < 4; ++c) EXPECT_GT(onSheet[std::size_t(c)], 0.5 * inside) << "column " << c;
+  // And it keeps its depth up to the edge: the four columns (6 mm, 4 pixels) along it hold at
+  // least 60 % of the inside's density, the outermost at least half. Measured: the outermost
+  // 0.53 with each source's cost capped (DenseOptions::sourceCostCap 0.6), 0.66 without; on the
+  // crumpled folio the cap gave the sheet's true left edge more points (76 % of its first
+  // millimetre against 72 %).
+  EXPECT_GT(onSheet[0], 0.5 * inside) << "column 0";
+  for (int c = 1; c < 4; ++c) EXPECT_GT(onSheet[std::size_t(c)], 0.6 * inside) << "column " << c;
 }
 
 // Under a fold's flap: an opaque textured plate over y ≥ 0 at half the cameras' height hides
@@ -210,24 +223,29 @@ TEST(DenseStereo, FloorThatOnlyTwoViewsSeeUnderAPlateComesBack) {
   auto cloud = denseStereo(model, dir.path(), options);
   ASSERT_TRUE(cloud.isOk()) << cloud.error().message;
   const double open = floorDensity(*cloud, -120, -75), hidden = floorDensity(*cloud, -50, 30);
-  // Nothing between the surfaces: points under the plate are on the floor.
-  int between = 0;
+  // Nothing off the surfaces: points under the plate are on the floor, not between it and
+  // the plate nor behind the floor (a depth too far, which the plate "hides" from the others).
+  int between = 0, behind = 0;
   for (Eigen::Index i = 0; i < cloud->points.rows(); ++i) {
     const Eigen::Vector3d p = cloud->points.row(i).transpose();
-    if (std::abs(p.x()) < 60 && p.y() > -50 && p.y() < 30 && p.z() > 2 && p.z() < kPlate - 2) ++between;
+    if (std::abs(p.x()) >= 60 || p.y() <= -50 || p.y() >= 30) continue;
+    if (p.z() > 2 && p.z() < kPlate - 2) ++between;
+    if (p.z() < -2) ++behind;
   }
   options.minConsistentViewsWhereHidden = options.minConsistentViews;
   auto strict = denseStereo(model, dir.path(), options);
   ASSERT_TRUE(strict.isOk()) << strict.error().message;
   const double strictHidden = floorDensity(*strict, -50, 30);
   std::cout << "floor points per mm²: open " << open << ", under the plate " << hidden << " (" << strictHidden
-            << " with two agreeing views required); " << between << " between the floor and the plate\n";
-  ASSERT_GT(open, 0.2);  // a 1.5 mm footprint: 0.44 per mm² at most
+            << " with two agreeing views required); " << between << " between the floor and the plate, " << behind
+            << " behind the floor\n";
+  ASSERT_GT(open, 0.2);  // a 1.5 mm footprint; the voxels of two layers hold the floor at z = 0
   // Measured: 0.46 of the open floor's density; 0.13 when every source's cost counted in
   // full (sourceCostCap 2), and none with two agreeing views required.
   EXPECT_GT(hidden, 0.3 * open);
   EXPECT_LT(strictHidden, 0.1 * open);
   EXPECT_LT(between, 0.05 * hidden * 120 * 80);
+  EXPECT_LT(behind, 0.05 * hidden * 120 * 80);
 }
 
 TEST(DenseStereo, PlyRoundTripKeepsPointsNormalsColoursAndViews) {

@@ -37,11 +37,14 @@ Status DenseOptions::Check() const {
   if (bestViews < 1) return bad("bestViews must be at least 1");
   if (!(maxMatchingCost > 0 && maxMatchingCost <= 2)) return bad("maxMatchingCost must be in (0, 2]");
   // At or under maxMatchingCost the cap would let pixels that no source matches through.
-  if (!(sourceCostCap > maxMatchingCost && sourceCostCap <= 2)) return bad("sourceCostCap must be in (maxMatchingCost, 2]");
+  if (!((sourceCostCap > maxMatchingCost || sourceCostCap == 2) && sourceCostCap <= 2)) {
+    return bad("sourceCostCap must be in (maxMatchingCost, 2], or 2 (no cap)");
+  }
   if (minConsistentViews < 0 || minConsistentViews > neighbourViews) {
     return bad("minConsistentViews must be 0 to neighbourViews");
   }
-  if (minConsistentViewsWhereHidden < 0) return bad("minConsistentViewsWhereHidden must not be negative");
+  // 0 would keep a pixel that no map agrees with wherever a source sees something nearer.
+  if (minConsistentViewsWhereHidden < 1) return bad("minConsistentViewsWhereHidden must be at least 1");
   if (!(maxDepthRelError > 0) || !(maxNormalAngleDeg > 0 && maxNormalAngleDeg <= 180) || !(maxReprojPx > 0)) {
     return bad("maxDepthRelError and maxReprojPx must be positive, maxNormalAngleDeg in (0, 180]");
   }
@@ -62,7 +65,7 @@ Result<DenseCloud> denseStereo(const SparseModel& model, const std::filesystem::
   DenseStats stats;
 
   auto start = std::chrono::steady_clock::now();
-  const std::vector<DenseViewPlan> plans = planDenseViews(model, options.neighbourViews, options.minTriangulationAngleDeg);
+  const std::vector<DenseViewPlan> plans = planDenseViews(model, options.neighbourViews, options.minTriangulationAngleDeg, options.maxImageSize);
   bool anyPair = false;
   for (const DenseViewPlan& plan : plans) anyPair = anyPair || !plan.sources.empty();
   if (!anyPair) {

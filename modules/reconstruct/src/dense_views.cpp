@@ -47,13 +47,15 @@ double fallbackDepth(const std::vector<Camera>& cameras, std::size_t index) {
 // al. 2007): a coarser source adds less detail to the match, by 1/ratio; a finer one is as good
 // up to twice as fine, then its window shrinks to a few of the reference's pixels.
 double resolutionWeight(double ratio) {
+  if (!(ratio > 0) || !std::isfinite(ratio)) return 0;  // a camera without a focal length
   if (ratio > 1) return 1 / ratio;
   return ratio < 0.5 ? 2 * ratio : 1.0;
 }
 
 }  // namespace
 
-std::vector<DenseViewPlan> planDenseViews(const SparseModel& model, int count, double minTriangulationAngleDeg) {
+std::vector<DenseViewPlan> planDenseViews(const SparseModel& model, int count, double minTriangulationAngleDeg,
+                                          int maxImageSize) {
   RECTO_CHECK(count >= 1, "planDenseViews needs count >= 1");
   RECTO_CHECK(model.cameras.size() >= 2, "planDenseViews needs two cameras");
   const std::vector<Camera>& cameras = model.cameras;
@@ -97,12 +99,18 @@ std::vector<DenseViewPlan> planDenseViews(const SparseModel& model, int count, d
       }
     }
     const Eigen::Vector3d refCentre = ref.centre();
-    const double refFocal = ref.intrinsics.focalLength();
+    // Focal lengths of the stereo images, each photograph downscaled on its own.
+    const auto stereoFocal = [maxImageSize](const Intrinsics& k) {
+      const int longest = std::max(k.width, k.height);
+      const double scale = maxImageSize > 0 && longest > maxImageSize ? double(maxImageSize) / longest : 1.0;
+      return k.focalLength() * scale;
+    };
+    const double refFocal = stereoFocal(ref.intrinsics);
     std::vector<std::pair<double, int>> scores;
     for (std::size_t s = 0; s < cameras.size(); ++s) {
       if (s == r) continue;
       const Eigen::Vector3d srcCentre = cameras[s].centre();
-      const double srcFocal = cameras[s].intrinsics.focalLength();
+      const double srcFocal = stereoFocal(cameras[s].intrinsics);
       double score = 0;
       for (std::size_t i = 0; i < samples.size(); ++i) {
         const Eigen::Vector3d& x = samples[i];

@@ -165,13 +165,16 @@ Status SurfaceMeshOptions::Check() const {
   }
   if (!(pointWeight >= 0)) return Error{ErrorCode::BadInput, "SurfaceMeshOptions.pointWeight must not be negative"};
   if (threads < 0) return Error{ErrorCode::BadInput, "SurfaceMeshOptions.threads must not be negative"};
-  if (!(outlierQuantile >= 0 && outlierQuantile < 0.5) || !(outlierMargin >= 0)) {
-    return Error{ErrorCode::BadInput, "SurfaceMeshOptions.outlierQuantile must be in [0, 0.5), outlierMargin not negative"};
+  if (!(outlierQuantile >= 0 && outlierQuantile < 0.5) || !(outlierMargin >= 0 && std::isfinite(outlierMargin))) {
+    return Error{ErrorCode::BadInput,
+                 "SurfaceMeshOptions.outlierQuantile must be in [0, 0.5), outlierMargin finite and not negative"};
   }
   return trim.Check();
 }
 
 std::vector<char> insideRobustBox(const Eigen::MatrixX3d& points, double quantile, double margin) {
+  RECTO_CHECK(quantile >= 0 && quantile < 0.5 && margin >= 0 && std::isfinite(margin),
+              "insideRobustBox: quantile must be in [0, 0.5), margin finite and not negative");
   const auto n = std::size_t(points.rows());
   std::vector<char> inside(n, 1);
   if (n == 0) return inside;

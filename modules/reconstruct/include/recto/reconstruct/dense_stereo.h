@@ -57,9 +57,11 @@ struct DenseOptions {
   /// A source's cost counts at most this much (default 0.6, an NCC of 0.4; 2: no cap), so that
   /// a source that sees another surface there, as the views from above see the flap over the
   /// sheet under a fold, costs a pixel that the other best source matches well no more than a
-  /// poor match: its mean stays under maxMatchingCost when that source's cost is under 0.4.
+  /// poor match: with the defaults (two best views, maxMatchingCost 0.5) the mean stays under
+  /// maxMatchingCost when that source's cost is under 0.4. Must exceed maxMatchingCost.
   double sourceCostCap = 0.6;
-  /// Pixels whose final matching cost (1 − NCC, 0…2) is above this are dropped (default 0.5).
+  /// Pixels whose final matching cost (the mean over the best views of 1 − NCC, each capped at
+  /// sourceCostCap) is above this are dropped (default 0.5).
   double maxMatchingCost = 0.5;
   /// Geometric consistency: source depth maps that must agree with a pixel (default 2).
   int minConsistentViews = 2;

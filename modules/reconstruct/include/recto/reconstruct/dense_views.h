@@ -32,8 +32,11 @@ struct DenseViewPlan {
   double maxDepth = 0;
 };
 
-/// Plans every camera of `model` (see the file comment). Precondition: count ≥ 1, at least
-/// two cameras.
-std::vector<DenseViewPlan> planDenseViews(const SparseModel& model, int count, double minTriangulationAngleDeg);
+/// Plans every camera of `model` (see the file comment). `maxImageSize` is the stereo images'
+/// longest side (DenseOptions::maxImageSize; 0: the photographs' own size), so that footprints
+/// compare as the stereo sees them when photographs differ in size. Precondition: count ≥ 1, at
+/// least two cameras.
+std::vector<DenseViewPlan> planDenseViews(const SparseModel& model, int count, double minTriangulationAngleDeg,
+                                          int maxImageSize = 0);
 
 }  // namespace recto::reconstruct

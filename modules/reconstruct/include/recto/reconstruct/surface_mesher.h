@@ -76,7 +76,7 @@ struct SurfaceMeshOptions {
 /// What meshPointCloud produced.
 struct SurfaceMeshResult {
   mesh::TriangleMesh mesh;   ///< trimmed surface in the cloud's units, colour of the nearest point
-  double pointSpacing = 0;   ///< median nearest-neighbour distance of the cloud, its units
+  double pointSpacing = 0;   ///< median nearest-neighbour distance of the points kept (strays left out), their units
   int depth = 0;             ///< octree depth used
   Eigen::Index poissonFaces = 0;  ///< faces before trimming
   Eigen::Index strayPoints = 0;   ///< left out as outside the box of the points (outlierQuantile)
