@@ -382,6 +382,27 @@ TEST(SheetCleanup, TheTableIsThePlaneUnderTheSheetNotItsDarkMargin) {
   EXPECT_NEAR(std::abs(margin->offset), 5.0, 0.05);
 }
 
+TEST(SheetCleanup, WhenNoPlaneCarriesEverythingTheTableIsThePlaneWithMostInliers) {
+  // Two dark planes: 3721 vertices at z = 0 and 729 at z = −10 (16 % of the dark vertices,
+  // under the 20 % a table must hold). The upper plane has almost a fifth of its inliers' count
+  // under it, nearly twice the 10 % the rule allows, and the lower one is too small to be the
+  // table: no plane passes, and the fit falls back to the plane with most inliers instead of
+  // finding none.
+  mesh::TriangleMesh all = test::planeGrid(60, 100.0, 0.0);
+  const mesh::TriangleMesh lower = test::planeGrid(26, 100.0, -10.0);
+  appendMesh(all, lower);
+  all.C.setConstant(all.V.rows(), 3, std::uint8_t(20));
+  all.N = mesh::vertexNormals(all.V, all.F);
+  const TablePlaneOptions options;
+  ASSERT_GT(double(lower.V.rows()), 1.5 * options.maxUnderShare * double(all.V.rows() - lower.V.rows()));
+  ASSERT_LT(double(lower.V.rows()), options.minInlierFraction * double(all.V.rows()));
+  auto plane = fitTablePlane(all, 100.0 / 60, options);
+  ASSERT_TRUE(plane.isOk()) << plane.error().message;
+  EXPECT_GT(plane->normal.z(), 0.999);
+  EXPECT_NEAR(plane->offset, 0.0, 0.05);
+  EXPECT_EQ(plane->inliers, all.V.rows() - lower.V.rows());
+}
+
 TEST(SheetCleanup, BadInputIsAClearError) {
   mesh::TriangleMesh empty;
   EXPECT_EQ(cleanUpSheet(empty, {}).error().code, ErrorCode::BadInput);
