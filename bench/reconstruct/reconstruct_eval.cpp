@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
@@ -465,14 +466,30 @@ int main(int argc, char** argv) {
       outline.insert(outline.end(), loop.begin(), loop.end());
     }
     double seenTwice = 0, seenTwiceWithin = 0, missed = 0, missedByViews[3] = {0, 0, 0}, missedNearEdge = 0;
+    // Seen at a usable angle: within 75° of the front's normal, where a view foreshortens the
+    // surface at most fourfold. Area no two views see so is the part of the truth that no
+    // photograph-based method measures; the rest bounds what "within 1 mm" can reach.
+    const double usableCos = std::cos(75.0 * std::numbers::pi / 180.0);
+    double seenUsably = 0, seenUsablyWithin = 0;
+    std::vector<bool> usablySeen(std::size_t(trueSheet->V.rows()));
     for (Eigen::Index v = 0; v < trueSheet->V.rows(); ++v) {
-      int views = 0;
-      for (std::size_t c = 0; c < truth->cameras.size(); ++c) views += trueSeen->visibility.sees(c, v) ? 1 : 0;
+      int views = 0, usable = 0;
+      const Eigen::Vector3d p = trueSheet->V.row(v).transpose(), n = trueSeen->normals.row(v).transpose();
+      for (std::size_t c = 0; c < truth->cameras.size(); ++c) {
+        if (!trueSeen->visibility.sees(c, v)) continue;
+        ++views;
+        if (n.dot((truth->cameras[c].centre() - p).normalized()) >= usableCos) ++usable;
+      }
       const double gap = toOurs.distance(trueSheet->V.row(v).transpose());
       const bool near = gap <= 1.0;
       if (views >= 2) {
         seenTwice += areas(v);
         if (near) seenTwiceWithin += areas(v);
+      }
+      if (usable >= 2) {
+        usablySeen[std::size_t(v)] = true;
+        seenUsably += areas(v);
+        if (near) seenUsablyWithin += areas(v);
       }
       if (near) continue;
       missedVertex[std::size_t(v)] = true;
@@ -541,11 +558,12 @@ int main(int argc, char** argv) {
     const std::vector<char> kind = overlapClasses(trueSheet->V);
     {
       const auto luma = lumaInViews(trueSheet->V, truth->cameras, trueSeen->visibility, folio / "images");
-      double part[3] = {0, 0, 0}, missedPart[3] = {0, 0, 0}, cloudPart[3] = {0, 0, 0};
+      double part[3] = {0, 0, 0}, missedPart[3] = {0, 0, 0}, cloudPart[3] = {0, 0, 0}, usablePart[3] = {0, 0, 0};
       std::vector<double> second[3];
       for (Eigen::Index v = 0; v < trueSheet->V.rows(); ++v) {
         const int k = kind[std::size_t(v)];
         part[k] += areas(v);
+        if (usablySeen[std::size_t(v)]) usablePart[k] += areas(v);
         if (!missedVertex[std::size_t(v)]) continue;
         missedPart[k] += areas(v);
         if (cloudNear[std::size_t(v)]) cloudPart[k] += areas(v);
@@ -553,15 +571,20 @@ int main(int argc, char** argv) {
         second[k].push_back(l.size() >= 2 ? l[1] : 0.0);
       }
       for (int k : {1, 2, 0}) {
-        std::printf("%s: %.1f %% of the sheet, %.1f %% of it farther than 1 mm (%.1f %% of that has a dense point within "
+        std::printf("%s: %.1f %% of the sheet, %.1f %% of it seen by >= 2 views within 75 deg, %.1f %% of it farther "
+                    "than 1 mm (%.1f %% of that has a dense point within "
                     "1 mm; the second-brightest view that sees its front: luma median %.0f, 10th percentile %.0f)\n",
                     k == 1 ? "under the fold's flap (hidden from above)" : k == 2 ? "the flap" : "the rest", 100.0 * part[k] / area,
+                    100.0 * usablePart[k] / std::max(part[k], 1e-12),
                     100.0 * missedPart[k] / std::max(part[k], 1e-12), 100.0 * cloudPart[k] / std::max(missedPart[k], 1e-12),
                     reconstruct::test::quantile(second[k], 0.5), reconstruct::test::quantile(second[k], 0.1));
       }
     }
     std::printf("true sheet area seen by >= 2 true cameras: %.1f %%, of it within 1 mm of the result: %.1f %%\n",
                 100.0 * seenTwice / area, 100.0 * seenTwiceWithin / std::max(seenTwice, 1e-12));
+    std::printf("true sheet area whose front >= 2 true cameras see within 75 deg of its normal: %.1f %%, of it within "
+                "1 mm of the result: %.1f %%\n",
+                100.0 * seenUsably / area, 100.0 * seenUsablyWithin / std::max(seenUsably, 1e-12));
     std::printf("area farther than 1 mm (%.1f %% of the sheet): %.1f %% seen by >= 2 true cameras, %.1f %% by one, "
                 "%.1f %% by none; %.1f %% within 5 mm of the sheet's outline; its distance to the result median "
                 "%.2f mm, 90th %.2f mm\n",

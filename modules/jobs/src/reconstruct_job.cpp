@@ -40,6 +40,7 @@ std::string parametersJson(const reconstruct::ReconstructionOptions& o) {
                         {"dense_max_image_size", o.dense.maxImageSize},
                         {"dense_iterations", o.dense.iterations},
                         {"dense_window_radius", o.dense.windowRadius},
+                        {"dense_view_facing_seed_share", o.dense.viewFacingSeedShare},
                         {"dense_bilateral_sigma_grey", o.dense.bilateralSigmaGrey},
                         {"dense_source_cost_cap", o.dense.sourceCostCap},
                         {"dense_min_consistent_views", o.dense.minConsistentViews},

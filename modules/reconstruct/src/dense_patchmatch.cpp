@@ -15,6 +15,7 @@ constexpr float kInvalidCost = 2.0f;
 constexpr float kMinWindowSigma = 1.0f;
 /// Views whose hypothesis plane is seen at more than this from the reference ray are implausible.
 constexpr float kMaxNormalToRayCos = 0.087f;  // cos 85°
+constexpr float kMinNormalToBackCos = 0.17f;  // cos 80°: how far random planes may turn from the camera
 
 /// A small, fast generator (SplitMix64); one per image row and half-sweep, so results do not
 /// depend on how rows are spread over threads.
@@ -171,6 +172,13 @@ class PatchMatcher {
       const float ncc = (cross - n * mean * window.mean) / std::sqrt(centred * window.centred);
       costs[std::size_t(v)] = std::clamp(1.0f - ncc, 0.0f, sourceCostCap_);
     }
+    // A source that cannot judge the plane (it falls outside its photograph, or on a flat
+    // patch there) counts as a source that sees another surface: at most the cap. Then one
+    // good match can keep a pixel that the other sources do not see at all.
+    bool judged = false;
+    for (int v = 0; v < views; ++v) judged = judged || costs[std::size_t(v)] < kInvalidCost;
+    if (!judged) return kInvalidCost;
+    for (int v = 0; v < views; ++v) costs[std::size_t(v)] = std::min(costs[std::size_t(v)], sourceCostCap_);
     std::partial_sort(costs.begin(), costs.begin() + bestViews_, costs.begin() + views);
     float total = 0;
     for (int v = 0; v < bestViews_; ++v) total += costs[std::size_t(v)];
@@ -185,7 +193,7 @@ class PatchMatcher {
       if (n.squaredNorm() < 1e-8f) continue;
       n.normalize();
       if (n.dot(back) < 0) n = -n;
-      if (n.dot(back) > 0.17f) return n;
+      if (n.dot(back) > kMinNormalToBackCos) return n;
     }
     return back;
   }
@@ -195,7 +203,7 @@ class PatchMatcher {
     const Eigen::Vector3f back = -r.normalized();
     Eigen::Vector3f p = n + sigma * Eigen::Vector3f(random.gaussian(), random.gaussian(), random.gaussian());
     p.normalize();
-    return p.dot(back) > 0.17f ? p : n;
+    return p.dot(back) > kMinNormalToBackCos ? p : n;
   }
 
   [[nodiscard]] float minDepth() const { return minDepth_; }
@@ -217,8 +225,8 @@ class PatchMatcher {
 }  // namespace
 
 bool patchMatch(const StereoImage& ref, const std::vector<const StereoImage*>& sources, double minDepth,
-                double maxDepth, const DenseOptions& options, std::uint64_t seed, int threads, const JobContext& context,
-                DepthMap& map) {
+                double maxDepth, const Eigen::Vector3f& facing, const DenseOptions& options, std::uint64_t seed,
+                int threads, const JobContext& context, DepthMap& map) {
   RECTO_CHECK(!sources.empty() && minDepth > 0 && maxDepth > minDepth, "patchMatch needs sources and a depth range");
   const PatchMatcher matcher(ref, sources, minDepth, maxDepth, options);
   const int w = ref.width, h = ref.height;
@@ -230,6 +238,7 @@ bool patchMatch(const StereoImage& ref, const std::vector<const StereoImage*>& s
   const float range = matcher.maxDepth() - matcher.minDepth();
   const int samples = matcher.samples();
 
+  const float facingShare = facing.squaredNorm() > 0.5f ? float(options.viewFacingSeedShare) : 0.0f;
   // Random initialisation of every pixel with a matchable window.
 #pragma omp parallel for schedule(dynamic, 4) num_threads(threads)
   for (int y = 0; y < h; ++y) {
@@ -241,6 +250,10 @@ bool patchMatch(const StereoImage& ref, const std::vector<const StereoImage*>& s
       const Eigen::Vector3f r = matcher.ray(x, y);
       map.depth[p] = matcher.minDepth() + range * random.uniform();
       map.normal[p] = PatchMatcher::randomNormal(r, random);
+      if (facingShare > 0 && random.uniform() < facingShare) {
+        const Eigen::Vector3f n = PatchMatcher::perturbNormal(facing, r, 0.15f, random);
+        if (n.dot(-r.normalized()) > kMinNormalToBackCos) map.normal[p] = n;
+      }
       map.cost[p] = matcher.cost(x, y, map.depth[p], map.normal[p], window);
     }
   }

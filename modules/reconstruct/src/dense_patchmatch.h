@@ -20,14 +20,16 @@ struct DepthMap {
   std::vector<float> cost;             ///< 1 − NCC over the best source views, 0…2
 };
 
-/// Runs PatchMatch on `ref` against `sources` within [minDepth, maxDepth]: random planes,
+/// Runs PatchMatch on `ref` against `sources` within [minDepth, maxDepth]: random planes
+/// (options.viewFacingSeedShare of them near `facing`, a unit normal in ref's camera
+/// coordinates; zero: all random),
 /// `options.iterations` red-black sweeps of propagation (the lowest-cost of the opposite-colour
 /// pixels at distance 1, 3 and 5 in each of the four directions, its plane carried over) and
 /// random refinement at shrinking scales. Pixels within the window radius of the border, in
 /// untextured windows, or whose final cost exceeds options.maxMatchingCost get depth 0.
 /// Returns false, leaving `map` unfinished, when `context` asks to stop between half-sweeps.
 bool patchMatch(const StereoImage& ref, const std::vector<const StereoImage*>& sources, double minDepth,
-                double maxDepth, const DenseOptions& options, std::uint64_t seed, int threads, const JobContext& context,
-                DepthMap& map);
+                double maxDepth, const Eigen::Vector3f& facing, const DenseOptions& options, std::uint64_t seed,
+                int threads, const JobContext& context, DepthMap& map);
 
 }  // namespace recto::reconstruct::dense

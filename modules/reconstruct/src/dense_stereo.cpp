@@ -32,6 +32,7 @@ Status DenseOptions::Check() const {
     return bad("bilateralSigmaGrey must be 0 (off) or at least 1 grey level");
   }
   if (iterations < 1) return bad("iterations must be at least 1");
+  if (!(viewFacingSeedShare >= 0 && viewFacingSeedShare <= 1)) return bad("viewFacingSeedShare must be 0 to 1");
   if (neighbourViews < 1 || neighbourViews > 16) return bad("neighbourViews must be 1 to 16");
   if (!(minTriangulationAngleDeg >= 0 && minTriangulationAngleDeg < 60)) return bad("minTriangulationAngleDeg must be 0 to 60");
   if (bestViews < 1) return bad("bestViews must be at least 1");
@@ -84,6 +85,11 @@ Result<DenseCloud> denseStereo(const SparseModel& model, const std::filesystem::
   stats.stereoWidth = images[0].width;
   stats.stereoHeight = images[0].height;
 
+  // The direction the side was photographed from: the mean of the directions from the scene
+  // to the cameras, each the reverse of its optical axis.
+  Eigen::Vector3d towardCameras = Eigen::Vector3d::Zero();
+  for (const auto& image : images) towardCameras -= image.R.row(2).transpose();
+  if (towardCameras.norm() > 0) towardCameras.normalize();
   start = std::chrono::steady_clock::now();
   std::vector<dense::DepthMap> maps(count);
   for (std::size_t r = 0; r < count; ++r) {
@@ -93,8 +99,9 @@ Result<DenseCloud> denseStereo(const SparseModel& model, const std::filesystem::
     std::vector<const dense::StereoImage*> sources;
     for (int s : plans[r].sources) sources.push_back(&images[std::size_t(s)]);
     const std::uint64_t seed = options.seed * 0x9E3779B97F4A7C15ull + std::uint64_t(model.cameras[r].imageId);
-    if (!dense::patchMatch(images[r], sources, plans[r].minDepth, plans[r].maxDepth, options, seed, threads, context,
-                           maps[r])) {
+    const Eigen::Vector3f facing = (images[r].R * towardCameras).cast<float>();
+    if (!dense::patchMatch(images[r], sources, plans[r].minDepth, plans[r].maxDepth, facing, options, seed, threads,
+                           context, maps[r])) {
       return cancelled();
     }
     for (float d : maps[r].depth) stats.depthPixels += d > 0 ? 1 : 0;

@@ -46,6 +46,13 @@ struct DenseOptions {
   double bilateralSigmaGrey = 20;
   /// PatchMatch iterations, each a red and a black half-sweep (default 4).
   int iterations = 4;
+  /// Share of pixels whose first plane faces the photographs' mean viewing direction, give or
+  /// take about 9°, instead of a uniformly random direction (default 0.5; 0: all random, 0 to 1).
+  /// A side is photographed from its front, so on the whole the sheet faces that direction. In
+  /// the grazing views into a fold a random normal is rarely near the sheet's, and propagation
+  /// has few good planes to spread: with the true cameras of the crumpled folio, 0.5 gave 8 %
+  /// more consistent pixels, and 22 % of the sheet under the flap had a point within 1 mm, against 19 %.
+  double viewFacingSeedShare = 0.5;
   /// Source views per reference image (default 4).
   int neighbourViews = 4;
   /// Views whose rays meet the reference's at less than this angle, degrees, add no depth
@@ -58,7 +65,10 @@ struct DenseOptions {
   /// a source that sees another surface there, as the views from above see the flap over the
   /// sheet under a fold, costs a pixel that the other best source matches well no more than a
   /// poor match: with the defaults (two best views, maxMatchingCost 0.5) the mean stays under
-  /// maxMatchingCost when that source's cost is under 0.4. Must exceed maxMatchingCost.
+  /// maxMatchingCost when that source's cost is under 0.4. A source that cannot judge the
+  /// pixel (outside its photograph, or a flat patch there) counts as the cap too, as long as one
+  /// source can: in the grazing views into a fold the other sources often do not see the spot.
+  /// Must exceed maxMatchingCost.
   double sourceCostCap = 0.6;
   /// Pixels whose final matching cost (the mean over the best views of 1 − NCC, each capped at
   /// sourceCostCap) is above this are dropped (default 0.5).
