@@ -63,7 +63,7 @@ TEST(ColmapModel, TextRoundTrip) {
   }
   model.cameras[0].observations = {{Eigen::Vector2d(10.5, 20.25), 7}, {Eigen::Vector2d(30, 40), -1}};
   model.cameras[2].observations = {{Eigen::Vector2d(1, 2), 7}};
-  model.points.push_back({7, Eigen::Vector3d(1, 2, 3), {10, 20, 30}, 0.5, 0, {}});
+  model.points.push_back({7, Eigen::Vector3d(1, 2, 3), {10, 20, 30}, 0.5, {}});
   ASSERT_TRUE(writeColmapModelText(dir.path(), model).isOk());
   auto back = readColmapModel(dir.path());
   ASSERT_TRUE(back.isOk()) << back.error().message;
@@ -88,7 +88,6 @@ TEST(ColmapModel, TextRoundTrip) {
   ASSERT_TRUE(back.isOk()) << back.error().message;
   ASSERT_EQ(back->points.size(), 1u);
   EXPECT_EQ(back->points[0].trackImageIds, (std::vector<int>{1, 2, 3}));
-  EXPECT_EQ(back->points[0].trackLength, 3);
 }
 
 TEST(ColmapModel, MissingAndMalformedModels) {

@@ -157,7 +157,6 @@ Result<std::vector<SparsePoint>> readPointsBinary(const fs::path& file) {
     p.error = in.read<double>();
     const auto track = in.read<std::uint64_t>();
     if (!in.ok() || track > 1000000) return malformed(file, "truncated at point " + std::to_string(i));
-    p.trackLength = int(track);
     p.trackImageIds.reserve(std::size_t(track));
     for (std::uint64_t k = 0; k < track; ++k) {
       p.trackImageIds.push_back(int(in.read<std::uint32_t>()));
@@ -183,7 +182,6 @@ Result<std::vector<SparsePoint>> readPointsText(const fs::path& file) {
     }
     p.colour << std::uint8_t(r), std::uint8_t(g), std::uint8_t(b);
     for (long imageId, pointIndex; words >> imageId >> pointIndex;) p.trackImageIds.push_back(int(imageId));
-    p.trackLength = int(p.trackImageIds.size());
     points.push_back(p);
   }
   return points;

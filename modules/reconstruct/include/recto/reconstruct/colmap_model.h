@@ -17,9 +17,8 @@ struct SparsePoint {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
   Eigen::Matrix<std::uint8_t, 3, 1> colour = Eigen::Matrix<std::uint8_t, 3, 1>::Zero();
   double error = 0.0;    ///< mean reprojection error, pixels
-  int trackLength = 0;   ///< number of images observing it
-  /// COLMAP image ids of the images observing it (empty where the model has no tracks, as a
-  /// synthetic truth).
+  /// COLMAP image ids of the images observing it, its track (empty where the model has no
+  /// tracks, as a synthetic truth).
   std::vector<int> trackImageIds;
 };
 
