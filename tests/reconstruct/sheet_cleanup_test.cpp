@@ -323,13 +323,14 @@ TEST(SheetCleanup, ReportsTheAreaOfTheLargestPieceItDrops) {
   const std::string notice = strayPieceNotice(r->report, o, "mm");
   EXPECT_NE(notice.find("400 mm² (25.0 % of the sheet)"), std::string::npos) << notice;
   EXPECT_NE(notice.find("colour checker"), std::string::npos) << notice;
-  // With both found, the piece is parchment: the notice says which close-ups would join it.
+  // With both found, the piece is parchment: the notice says which photographs would join it.
+  // (A flap's visible side is its back; the bend's outside meets the table, not the sheet.)
   SheetCleanupReport found = r->report;
   found.table.inliers = 1000;
   SheetCleanupOptions withCorners = o;
   withCorners.checkerCorners = {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(1, 1, 0),
                                 Eigen::Vector3d(0, 1, 0)};
-  EXPECT_NE(strayPieceNotice(found, withCorners, "mm").find("fold's bend"), std::string::npos);
+  EXPECT_NE(strayPieceNotice(found, withCorners, "mm").find("look in there"), std::string::npos);
   // Under the share, nothing to say.
   withCorners.noticeStrayShare = 0.3;
   EXPECT_EQ(strayPieceNotice(found, withCorners, "mm"), "");

@@ -218,8 +218,9 @@ std::string strayPieceNotice(const SheetCleanupReport& report, const SheetCleanu
                 100 * report.largestStrayArea / report.sheetArea);
   const bool onlyParchment = report.table.inliers > 0 && options.checkerCorners.size() == 4;
   return std::string("clean-up: a piece of ") + size + " is not joined to the sheet and was left out; " +
-         (onlyParchment ? "if it is a fold's flap, close-ups of the fold's bend would join it"
-                        : "it may be the colour checker or the table, or a fold's flap whose bend no photograph shows");
+         (onlyParchment ? "if it is a fold's flap, what joins it to the sheet lies inside the fold, under the flap, "
+                          "and only photographs that look in there can show it"
+                        : "it may be the colour checker or the table, or a fold's flap that no photograph sees under");
 }
 
 SplitMesh splitAlongEdges(const Eigen::MatrixX3i& F, int vertexCount, const std::vector<Eigen::Vector2i>& cutEdges) {

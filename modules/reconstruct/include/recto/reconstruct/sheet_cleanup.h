@@ -83,7 +83,8 @@ struct SheetCleanupReport {
   /// Areas (the mesh's units squared) of the sheet's component and of the largest piece dropped
   /// besides it, before holes are filled (after, when a handle's cut left a second piece that
   /// had to go too) and before remeshing. A large dropped piece is part of the sheet that the
-  /// data do not join to it, e.g. a fold's flap whose bend no photograph shows.
+  /// data do not join to it, e.g. a fold's flap, which joins the sheet inside the fold, out of
+  /// sight.
   double sheetArea = 0, largestStrayArea = 0;
   Eigen::Index nonManifoldFaces = 0;  ///< removed around non-manifold edges
   int bowTieVertices = 0;           ///< split
