@@ -467,7 +467,7 @@ int main(int argc, char** argv) {
     }
     double seenTwice = 0, seenTwiceWithin = 0, missed = 0, missedByViews[3] = {0, 0, 0}, missedNearEdge = 0;
     // Seen at a usable angle: within 75° of the front's normal, where a view foreshortens the
-    // surface at most fourfold. Area no two views see so is the part of the truth that no
+    // surface at most 3.9-fold. Area no two views see so is the part of the truth that no
     // photograph-based method measures; the rest bounds what "within 1 mm" can reach.
     const double usableCos = std::cos(75.0 * std::numbers::pi / 180.0);
     double seenUsably = 0, seenUsablyWithin = 0;

@@ -170,6 +170,7 @@ TEST(DenseStereo, SeedsFacingTheViewsStartThePlaneNearItsNormal) {
             << "° with seeds facing the views; " << randomPoints << ", " << randomAngle << "° with random seeds\n";
   // Measured: 5561 points, 6.6°, against 368 points, 19.7°.
   EXPECT_GT(double(seededPoints), 3.0 * double(randomPoints));
+  EXPECT_LT(seededAngle, 10.0);  // with the facing direction reversed: 17.5°
   EXPECT_LT(seededAngle, randomAngle);
 }
 

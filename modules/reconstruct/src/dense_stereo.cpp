@@ -86,10 +86,12 @@ Result<DenseCloud> denseStereo(const SparseModel& model, const std::filesystem::
   stats.stereoHeight = images[0].height;
 
   // The direction the side was photographed from: the mean of the directions from the scene
-  // to the cameras, each the reverse of its optical axis.
+  // to the cameras, each the reverse of its optical axis. Cameras all round the scene have
+  // none in common (a short mean): then no seeds face it.
   Eigen::Vector3d towardCameras = Eigen::Vector3d::Zero();
   for (const auto& image : images) towardCameras -= image.R.row(2).transpose();
-  if (towardCameras.norm() > 0) towardCameras.normalize();
+  if (towardCameras.norm() > 0.3 * double(images.size())) towardCameras.normalize();
+  else towardCameras.setZero();
   start = std::chrono::steady_clock::now();
   std::vector<dense::DepthMap> maps(count);
   for (std::size_t r = 0; r < count; ++r) {

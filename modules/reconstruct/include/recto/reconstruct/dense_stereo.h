@@ -46,12 +46,14 @@ struct DenseOptions {
   double bilateralSigmaGrey = 20;
   /// PatchMatch iterations, each a red and a black half-sweep (default 4).
   int iterations = 4;
-  /// Share of pixels whose first plane faces the photographs' mean viewing direction, give or
-  /// take about 9°, instead of a uniformly random direction (default 0.5; 0: all random, 0 to 1).
-  /// A side is photographed from its front, so on the whole the sheet faces that direction. In
-  /// the grazing views into a fold a random normal is rarely near the sheet's, and propagation
-  /// has few good planes to spread: with the true cameras of the crumpled folio, 0.5 gave 8 %
-  /// more consistent pixels, and 22 % of the sheet under the flap had a point within 1 mm, against 19 %.
+  /// Share of pixels whose first plane faces the cameras as a whole (its normal within about
+  /// 10° of the mean of the directions from the scene toward the cameras) instead of a
+  /// uniformly random direction (default 0.5; 0: all random, 0 to 1). A side is photographed
+  /// from its front, so on the whole the sheet faces that way. In the grazing views into a fold
+  /// a random normal is rarely near the sheet's, and propagation has few good planes to spread:
+  /// with the true cameras of the crumpled folio, these seeds alone gave 8 % more consistent
+  /// pixels, and 22 % of the sheet under the flap had a point within 1 mm, against 19 %. Where
+  /// the cameras surround the scene, so that no direction is common to them, all seeds are random.
   double viewFacingSeedShare = 0.5;
   /// Source views per reference image (default 4).
   int neighbourViews = 4;
