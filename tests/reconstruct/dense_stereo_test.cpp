@@ -76,6 +76,14 @@ void renderPlane(const Camera& camera, const fs::path& path) {
   });
 }
 
+// Every camera's photograph of the plane z = 0, into `dir`.
+void renderPlaneViews(const SparseModel& model, const fs::path& dir) {
+  for (const Camera& c : model.cameras) {
+    renderPlane(c, dir / c.imageName);
+    if (::testing::Test::HasFatalFailure()) return;
+  }
+}
+
 // Four cameras 600 mm above the plane, 8–12° apart, looking at the origin.
 SparseModel planeModel() {
   SparseModel model;
@@ -89,10 +97,8 @@ SparseModel planeModel() {
 TEST(DenseStereo, TexturedPlaneComesBackAtItsDepthAndNormal) {
   recto::test::TempDir dir;
   const SparseModel model = planeModel();
-  for (const Camera& c : model.cameras) {
-    renderPlane(c, dir / c.imageName);
-    if (HasFatalFailure()) return;
-  }
+  renderPlaneViews(model, dir.path());
+  if (HasFatalFailure()) return;
   DenseOptions options;
   options.neighbourViews = 3;
   auto cloud = denseStereo(model, dir.path(), options);
@@ -142,10 +148,8 @@ TEST(DenseStereo, TexturedPlaneComesBackAtItsDepthAndNormal) {
 TEST(DenseStereo, SeedsFacingTheViewsStartThePlaneNearItsNormal) {
   recto::test::TempDir dir;
   const SparseModel model = planeModel();
-  for (const Camera& c : model.cameras) {
-    renderPlane(c, dir / c.imageName);
-    if (HasFatalFailure()) return;
-  }
+  renderPlaneViews(model, dir.path());
+  if (HasFatalFailure()) return;
   DenseOptions options;
   options.neighbourViews = 3;
   options.iterations = 1;
