@@ -27,7 +27,7 @@ namespace fs = std::filesystem;
 int main(int argc, char** argv) {
   recto::keepFreedMemoryForReuse();  // as the product's mains do: timings match the tools
   if (argc < 2) {
-    std::fprintf(stderr, "usage: bench_dense FOLIO [--runs N] [--threads N] [--max-image-size PX] [--iterations N] [--min-consistent N] [--min-consistent-hidden N] [--window-radius PX] [--window-step PX] [--bilateral SIGMA] [--neighbours N] [--best-views N] [--source-cost-cap C] [--max-depth-rel-error R] [--max-normal-angle DEG] [--max-reproj PX] [--max-cost C] [--facing-share S] [--model DIR] [--ply OUT] [--print-plans 1]\n");
+    std::fprintf(stderr, "usage: bench_dense FOLIO [--runs N] [--threads N] [--max-image-size PX] [--iterations N] [--min-consistent N] [--min-consistent-hidden N] [--window-radius PX] [--window-step PX] [--bilateral SIGMA] [--neighbours N] [--best-views N] [--source-cost-cap C] [--max-depth-rel-error R] [--max-normal-angle DEG] [--max-reproj PX] [--max-cost C] [--facing-share S] [--cap-unjudged 0|1] [--model DIR] [--ply OUT] [--print-plans 1]\n");
     return 2;
   }
   const fs::path folio = argv[1];
@@ -56,6 +56,7 @@ int main(int argc, char** argv) {
     else if (a == "--max-reproj") options.maxReprojPx = std::atof(argv[i + 1]);
     else if (a == "--max-cost") options.maxMatchingCost = std::atof(argv[i + 1]);
     else if (a == "--facing-share") options.viewFacingSeedShare = std::atof(argv[i + 1]);
+    else if (a == "--cap-unjudged") options.capSourcesThatCannotJudge = std::atoi(argv[i + 1]) != 0;
     else if (a == "--model") modelFolder = argv[i + 1];
     else if (a == "--ply") ply = argv[i + 1];
     else if (a == "--print-plans") printPlans = std::atoi(argv[i + 1]) != 0;

@@ -117,7 +117,7 @@ TEST(DenseStereo, TexturedPlaneComesBackAtItsDepthAndNormal) {
   }
   // Nothing hides the plane: the points kept with one agreeing view (a source's wrong, nearer
   // depth "hid" them) are few, and on the plane as well: half within 1 mm, all within two
-  // pixel footprints. Measured: 9 of 92k points, median 0.87 mm, the farthest 1.82 mm.
+  // pixel footprints. Measured: 56 of 92k points, median 0.30 mm, the farthest 2.18 mm.
   std::sort(oneAgreeing.begin(), oneAgreeing.end());
   std::cout << oneAgreeing.size() << " points with one agreeing view";
   if (!oneAgreeing.empty()) {
@@ -172,7 +172,7 @@ TEST(DenseStereo, SeedsFacingTheViewsStartThePlaneNearItsNormal) {
   const auto [randomPoints, randomAngle] = summary(0.0);
   std::cout << "after one iteration: " << seededPoints << " points on the plane, normal median " << seededAngle
             << "° with seeds facing the views; " << randomPoints << ", " << randomAngle << "° with random seeds\n";
-  // Measured: 5561 points, 6.6°, against 368 points, 19.7°.
+  // Measured: 5584 points, 6.6°, against 366 points, 19.7°.
   EXPECT_GT(double(seededPoints), 3.0 * double(randomPoints));
   EXPECT_LT(seededAngle, 10.0);  // with the facing direction reversed: 17.5°
   EXPECT_LT(seededAngle, randomAngle);
@@ -298,9 +298,9 @@ TEST(DenseStereo, FloorThatOnlyTwoViewsSeeUnderAPlateComesBack) {
 // Into a fold: two views 20° above the floor, 35° apart in azimuth, see the strip
 // 320 < x < 480 at 70° from its normal; six views from 600 mm above see the floor around the
 // origin, not the strip. Each grazing view's sources are the other one and two views from
-// above, which cannot judge the strip (it is outside their photographs): they count as poor
-// matches, so the one good match keeps the pixel. When they counted as no match at all, the
-// mean of the best two sources failed every pixel there and the strip had no points.
+// above, which cannot judge the strip (it is outside their photographs). With
+// capSourcesThatCannotJudge they count as poor matches, so the one good match keeps the pixel;
+// as no match at all (the default), the mean of the best two sources fails every pixel there.
 TEST(DenseStereo, FloorThatOnlyTwoGrazingViewsSeeComesBackThoughTheOtherSourcesMissIt) {
   recto::test::TempDir dir;
   SparseModel model;
@@ -337,6 +337,7 @@ TEST(DenseStereo, FloorThatOnlyTwoGrazingViewsSeeComesBackThoughTheOtherSourcesM
   DenseOptions options;
   options.neighbourViews = 3;
   options.minConsistentViews = 1;  // nothing hides the strip from the views above: they miss it
+  options.capSourcesThatCannotJudge = true;
   const auto plans = planDenseViews(model, options.neighbourViews, options.minTriangulationAngleDeg);
   ASSERT_EQ(plans.size(), 8u);
   ASSERT_FALSE(plans[6].sources.empty());
@@ -355,8 +356,18 @@ TEST(DenseStereo, FloorThatOnlyTwoGrazingViewsSeeComesBackThoughTheOtherSourcesM
   }
   const double cover = double(cells.size()) / (80.0 * 40.0);
   std::cout << "strip cells with a floor point: " << cover << "; " << off << " points off the floor there\n";
-  EXPECT_GT(cover, 0.5);  // measured 0.72
+  EXPECT_GT(cover, 0.5);  // measured 0.71
   EXPECT_LT(off, int(0.05 * double(cells.size())));
+  // Without the option (the default), the sources that miss the strip fail it.
+  options.capSourcesThatCannotJudge = false;
+  auto uncapped = denseStereo(model, dir.path(), options);
+  ASSERT_TRUE(uncapped.isOk()) << uncapped.error().message;
+  int inStrip = 0;
+  for (Eigen::Index i = 0; i < uncapped->points.rows(); ++i) {
+    const Eigen::Vector3d p = uncapped->points.row(i).transpose();
+    inStrip += p.x() > 320 && p.x() < 480 && std::abs(p.y()) < 40 ? 1 : 0;
+  }
+  EXPECT_LT(inStrip, int(0.1 * double(cells.size())));  // measured 0
 }
 
 TEST(DenseStereo, PlyRoundTripKeepsPointsNormalsColoursAndViews) {

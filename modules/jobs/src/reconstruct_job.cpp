@@ -43,6 +43,7 @@ std::string parametersJson(const reconstruct::ReconstructionOptions& o) {
                         {"dense_view_facing_seed_share", o.dense.viewFacingSeedShare},
                         {"dense_bilateral_sigma_grey", o.dense.bilateralSigmaGrey},
                         {"dense_source_cost_cap", o.dense.sourceCostCap},
+                        {"dense_cap_sources_that_cannot_judge", o.dense.capSourcesThatCannotJudge},
                         {"dense_min_consistent_views", o.dense.minConsistentViews},
                         {"dense_min_consistent_views_where_hidden", o.dense.minConsistentViewsWhereHidden},
                         {"mesh_outlier_quantile", o.surface.outlierQuantile},

@@ -70,7 +70,8 @@ class PatchMatcher {
         radius_(options.windowRadius),
         step_(options.windowStep),
         bestViews_(std::max(1, std::min<int>(options.bestViews, int(sources.size())))),
-        sourceCostCap_(float(options.sourceCostCap)) {
+        sourceCostCap_(float(options.sourceCostCap)),
+        capUnjudged_(options.capSourcesThatCannotJudge) {
     for (int d = -radius_; d <= radius_; d += step_) offsets_.push_back(d);
     samples_ = int(offsets_.size() * offsets_.size());
     if (options.bilateralSigmaGrey > 0) {
@@ -175,10 +176,12 @@ class PatchMatcher {
     // A source that cannot judge the plane (it falls outside its photograph, or on a flat
     // patch there) counts as a source that sees another surface: at most the cap. Then one
     // good match can keep a pixel that the other sources do not see at all.
-    bool judged = false;
-    for (int v = 0; v < views; ++v) judged = judged || costs[std::size_t(v)] < kInvalidCost;
-    if (!judged) return kInvalidCost;
-    for (int v = 0; v < views; ++v) costs[std::size_t(v)] = std::min(costs[std::size_t(v)], sourceCostCap_);
+    if (capUnjudged_) {
+      bool judged = false;
+      for (int v = 0; v < views; ++v) judged = judged || costs[std::size_t(v)] < kInvalidCost;
+      if (!judged) return kInvalidCost;
+      for (int v = 0; v < views; ++v) costs[std::size_t(v)] = std::min(costs[std::size_t(v)], sourceCostCap_);
+    }
     std::partial_sort(costs.begin(), costs.begin() + bestViews_, costs.begin() + views);
     float total = 0;
     for (int v = 0; v < bestViews_; ++v) total += costs[std::size_t(v)];
@@ -214,6 +217,7 @@ class PatchMatcher {
   float minDepth_, maxDepth_;
   int radius_, step_, bestViews_;
   float sourceCostCap_;
+  bool capUnjudged_;
   std::vector<int> offsets_;
   int samples_ = 0;
   float greyFalloff_ = 0;              ///< 1/2σ² of the bilateral grey weight; 0: off

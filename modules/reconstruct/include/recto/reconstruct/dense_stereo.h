@@ -48,13 +48,15 @@ struct DenseOptions {
   int iterations = 4;
   /// Share of pixels whose first plane faces the cameras as a whole (its normal within about
   /// 10° of the mean of the directions from the scene toward the cameras) instead of a
-  /// uniformly random direction (default 0.5; 0: all random, 0 to 1). A side is photographed
+  /// uniformly random direction (default 0: all random; 0 to 1). A side is photographed
   /// from its front, so on the whole the sheet faces that way. In the grazing views into a fold
   /// a random normal is rarely near the sheet's, and propagation has few good planes to spread:
   /// with the true cameras of the crumpled folio, these seeds alone gave 8 % more consistent
   /// pixels, and 22 % of the sheet under the flap had a point within 1 mm, against 19 %. Where
   /// the cameras surround the scene, so that no direction is common to them, all seeds are random.
-  double viewFacingSeedShare = 0.5;
+  /// Off by default: in full chains with 0.5 (and capSourcesThatCannotJudge), the restoration
+  /// of 2 of 4 sheets failed on a degenerate triangle, against none of 10 sheets without.
+  double viewFacingSeedShare = 0;
   /// Source views per reference image (default 4).
   int neighbourViews = 4;
   /// Views whose rays meet the reference's at less than this angle, degrees, add no depth
@@ -67,11 +69,13 @@ struct DenseOptions {
   /// a source that sees another surface there, as the views from above see the flap over the
   /// sheet under a fold, costs a pixel that the other best source matches well no more than a
   /// poor match: with the defaults (two best views, maxMatchingCost 0.5) the mean stays under
-  /// maxMatchingCost when that source's cost is under 0.4. A source that cannot judge the
-  /// pixel (outside its photograph, or a flat patch there) counts as the cap too, as long as one
-  /// source can: in the grazing views into a fold the other sources often do not see the spot.
-  /// Must exceed maxMatchingCost.
+  /// maxMatchingCost when that source's cost is under 0.4. Must exceed maxMatchingCost.
   double sourceCostCap = 0.6;
+  /// A source that cannot judge a pixel (outside its photograph, or a flat patch there) counts
+  /// as sourceCostCap, as long as one source can, instead of as no match (default false). In the
+  /// grazing views into a fold the other sources often do not see the spot, and one good match
+  /// then keeps it. Off by default for the reason given at viewFacingSeedShare.
+  bool capSourcesThatCannotJudge = false;
   /// Pixels whose final matching cost (the mean over the best views of 1 − NCC, each capped at
   /// sourceCostCap) is above this are dropped (default 0.5).
   double maxMatchingCost = 0.5;
