@@ -139,6 +139,7 @@ class PatchMatcher {
     std::array<float, 16> costs;
     const int views = int(std::min<std::size_t>(sources_.size(), costs.size()));
     const float n = window.weightSum;
+    bool judged = false;  // some source could compute an NCC
     for (int v = 0; v < views; ++v) {
       const SourceTransfer& s = sources_[std::size_t(v)];
       const Eigen::Matrix3f H = s.A + s.B * m.transpose();
@@ -172,13 +173,12 @@ class PatchMatcher {
       if (centred < n * kMinWindowSigma * kMinWindowSigma) continue;
       const float ncc = (cross - n * mean * window.mean) / std::sqrt(centred * window.centred);
       costs[std::size_t(v)] = std::clamp(1.0f - ncc, 0.0f, sourceCostCap_);
+      judged = true;
     }
     // A source that cannot judge the plane (it falls outside its photograph, or on a flat
     // patch there) counts as a source that sees another surface: at most the cap. Then one
     // good match can keep a pixel that the other sources do not see at all.
     if (capUnjudged_) {
-      bool judged = false;
-      for (int v = 0; v < views; ++v) judged = judged || costs[std::size_t(v)] < kInvalidCost;
       if (!judged) return kInvalidCost;
       for (int v = 0; v < views; ++v) costs[std::size_t(v)] = std::min(costs[std::size_t(v)], sourceCostCap_);
     }

@@ -66,7 +66,8 @@ Result<DenseCloud> denseStereo(const SparseModel& model, const std::filesystem::
   DenseStats stats;
 
   auto start = std::chrono::steady_clock::now();
-  const std::vector<DenseViewPlan> plans = planDenseViews(model, options.neighbourViews, options.minTriangulationAngleDeg, options.maxImageSize);
+  const std::vector<DenseViewPlan> plans =
+      planDenseViews(model, options.neighbourViews, options.minTriangulationAngleDeg, options.maxImageSize);
   bool anyPair = false;
   for (const DenseViewPlan& plan : plans) anyPair = anyPair || !plan.sources.empty();
   if (!anyPair) {
