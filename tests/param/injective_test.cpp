@@ -80,6 +80,47 @@ TEST(Injective, NearZeroAreaTargetsStayPositive) {
   EXPECT_EQ(countFlipped(s.sheet.F, r->uv), 0);
 }
 
+TEST(Injective, NearlyDegenerateLinearSolutionIsNotTakenAsTheStart) {
+  // Targets of a flip-free map in which one triangle is all but flat (det 10⁻¹¹): the linear
+  // solve reproduces that map exactly. As Newton's start its barrier curvature (~10²⁴) would
+  // make the Newton system lose positive definiteness to rounding; the solve must start
+  // elsewhere and still return a flip-free map that follows the targets away from there.
+  const Sheet s;
+  Eigen::Index t = 0;
+  for (Eigen::Index u = 1; u < s.flat.F.rows(); ++u) {
+    if ((s.centroid(u) - Eigen::RowVector2d(15, 15)).norm() < (s.centroid(t) - Eigen::RowVector2d(15, 15)).norm()) t = u;
+  }
+  const int v = s.flat.F(t, 0), a = s.flat.F(t, 1), b = s.flat.F(t, 2);
+  Eigen::MatrixX2d map = s.flat.V.leftCols(2);
+  const Eigen::Vector2d pa = map.row(a), pb = map.row(b), pv = map.row(v);
+  const Eigen::Vector2d mid = 0.5 * (pa + pb), along = (pb - pa).normalized();
+  Eigen::Vector2d inward(-along.y(), along.x());
+  if (inward.dot(pv - mid) < 0) inward = -inward;
+  const double area3d = triangleFrames(s.sheet.V, s.sheet.F).area(t);
+  map.row(v) = mid + 2 * 1e-11 * area3d / (pb - pa).norm() * inward;
+  const auto T = mapJacobians(triangleFrames(s.sheet.V, s.sheet.F), s.sheet.F, map);
+  ASSERT_EQ(countFlipped(s.sheet.F, map), 0);
+  ASSERT_GT(T[std::size_t(t)].determinant(), 0);
+  ASSERT_LT(T[std::size_t(t)].determinant(), 1e-10);
+  auto r = injectiveInversion(s.sheet.V, s.sheet.F, T, {});
+  ASSERT_TRUE(r) << r.error().message;
+  EXPECT_EQ(r->linearFlipped, 0);
+  EXPECT_NE(r->start, InjectiveStart::LinearSolution);
+  EXPECT_EQ(countFlipped(s.sheet.F, r->uv), 0);
+  EXPECT_GT(r->minDeterminant, 1e-4);
+  // Away from the flat triangle the map is the targets' (up to the translation the solve fixes).
+  Eigen::RowVector2d shift = Eigen::RowVector2d::Zero();
+  std::vector<int> far;
+  for (int u = 0; u < int(map.rows()); ++u) {
+    if ((map.row(u) - map.row(v)).norm() > 6) far.push_back(u);
+  }
+  for (int u : far) shift += r->uv.row(u) - map.row(u);
+  shift /= double(far.size());
+  double worst = 0;
+  for (int u : far) worst = std::max(worst, (r->uv.row(u) - map.row(u) - shift).norm());
+  EXPECT_LT(worst, 0.05);
+}
+
 TEST(Injective, HardConstraintsHoldWithReflectedTargetsAndWarmStart) {
   const Sheet s;
   std::vector<Eigen::Matrix2d> T = s.identity;

@@ -396,8 +396,21 @@ struct InjectiveSolver::Impl {
     return false;
   }
 
-  // Every det J_t > 0 (the barrier energy is finite).
-  bool flipFree(const Eigen::MatrixX2d& uv) const { return uv.allFinite() && std::isfinite(energy(uv)); }
+  // A start for Newton: flip-free, and no det J_t within a thousandth of the barrier's reach.
+  // Nearer zero the barrier's curvature (∝ 1/det³) swamps the data term's by so much that the
+  // Newton system loses positive definiteness to rounding (a harmonic fill once left a
+  // triangle at 4·10⁻¹⁴ of it: curvature 10⁴⁰).
+  bool wellInside(const Eigen::MatrixX2d& uv, Eigen::Index t) const {
+    return jacobian(uv, t).determinant() >= kStartFloor * options.barrierThreshold * s[std::size_t(t)];
+  }
+  bool goodStart(const Eigen::MatrixX2d& uv) const {
+    if (!uv.allFinite()) return false;
+    for (Eigen::Index t = 0; t < F().rows(); ++t) {
+      if (!wellInside(uv, t)) return false;
+    }
+    return true;
+  }
+  static constexpr double kStartFloor = 1e-3;
 
   // A flip-free start on the constraint set when the linear solve folds: triangles whose
   // targets no orientation-preserving map follows (reflected, or det T_t below the barrier's
@@ -405,8 +418,9 @@ struct InjectiveSolver::Impl {
   // That region is then filled by the Dirichlet-minimal (harmonic) interpolation of its
   // surroundings, which keeps orientation where the surroundings' image is not folded, while
   // every other triangle keeps its target and the hard constraints hold exactly. Each round
-  // grows the region by the triangles still folded plus a ring and costs one back-substitution
-  // with the flat system's factorizations. False when no round gives a flip-free map.
+  // grows the region by the triangles still folded (or not well inside, see goodStart) plus a
+  // ring and costs one back-substitution with the flat system's factorizations. False when no
+  // round gives a good start.
   bool zeroedTargetStart(const std::vector<Eigen::Matrix2d>& targets, const Eigen::MatrixX2d& linear,
                          Eigen::MatrixX2d& out) const {
     const Eigen::Index nf = F().rows();
@@ -419,7 +433,7 @@ struct InjectiveSolver::Impl {
     Eigen::MatrixX2d x = linear;
     for (int round = 0; round < options.zeroedTargetRounds; ++round) {
       for (Eigen::Index t = 0; t < nf; ++t) {
-        if (!(jacobian(x, t).determinant() > 0)) zeroed[std::size_t(t)] = 1;
+        if (!wellInside(x, t)) zeroed[std::size_t(t)] = 1;
       }
       std::fill(touched.begin(), touched.end(), 0);
       for (Eigen::Index t = 0; t < nf; ++t) {
@@ -434,7 +448,7 @@ struct InjectiveSolver::Impl {
         reduced[std::size_t(t)] = zeroed[std::size_t(t)] != 0 ? Eigen::Matrix2d::Zero() : targets[std::size_t(t)];
       }
       x = system.solveLinear(reduced, nullptr);
-      if (flipFree(x)) {
+      if (goodStart(x)) {
         out = std::move(x);
         return true;
       }
@@ -568,7 +582,7 @@ Result<InjectiveResult> InjectiveSolver::Impl::run(const Eigen::MatrixX2d* start
   Eigen::MatrixX2d uv;
   bool placed = false;
   Error walkError{ErrorCode::BadInput, "the hard constraints cannot be met without folding triangles"};
-  if (r.linearFlipped == 0 && flipFree(linear)) {
+  if (r.linearFlipped == 0 && goodStart(linear)) {
     uv = linear;
     r.start = InjectiveStart::LinearSolution;
     placed = true;
@@ -576,7 +590,7 @@ Result<InjectiveResult> InjectiveSolver::Impl::run(const Eigen::MatrixX2d* start
   if (!placed && start != nullptr) {
     r.start = InjectiveStart::Given;
     Eigen::MatrixX2d projected = system.solveLinear(jacobians(*start), nullptr);
-    if (flipFree(projected)) {
+    if (goodStart(projected)) {
       uv = std::move(projected);
       placed = true;
     } else {
