@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "recto/core/statistics.h"
+
 namespace recto::reconstruct {
 namespace {
 
@@ -13,12 +15,6 @@ bool sees(const Camera& camera, const Eigen::Vector3d& world, double* depth = nu
   const Eigen::Vector2d px = camera.intrinsics.project(p);
   if (depth != nullptr) *depth = p.z();
   return px.x() >= 0 && px.y() >= 0 && px.x() < camera.intrinsics.width && px.y() < camera.intrinsics.height;
-}
-
-double percentile(std::vector<double> values, double q) {
-  const auto k = std::size_t(std::clamp(q * double(values.size() - 1), 0.0, double(values.size() - 1)));
-  std::nth_element(values.begin(), values.begin() + long(k), values.end());
-  return values[k];
 }
 
 // Median distance along `camera`'s axis to where it passes closest to the other cameras' axes.
@@ -34,13 +30,13 @@ double fallbackDepth(const std::vector<Camera>& cameras, std::size_t index) {
     const double t = (b * d2.dot(w) - d.dot(w)) / denom;
     if (t > 0) along.push_back(t);
   }
-  if (!along.empty()) return percentile(along, 0.5);
+  if (!along.empty()) return quantile(along, 0.5);
   // No converging axes: the typical distance between cameras is the only scale there is.
   std::vector<double> distances;
   for (std::size_t s = 0; s < cameras.size(); ++s) {
     if (s != index) distances.push_back((cameras[s].centre() - c).norm());
   }
-  return std::max(percentile(distances, 0.5), 1e-9);
+  return std::max(quantile(distances, 0.5), 1e-9);
 }
 
 // Weight of a source whose pixel covers `ratio` times the reference's at a sample (Goesele et
@@ -76,8 +72,8 @@ std::vector<DenseViewPlan> planDenseViews(const SparseModel& model, int count, d
     }
     DenseViewPlan& plan = plans[r];
     if (samples.size() >= 8) {
-      plan.minDepth = percentile(depths, 0.02) / 1.25;
-      plan.maxDepth = percentile(depths, 0.98) * 1.25;
+      plan.minDepth = quantile(depths, 0.02) / 1.25;
+      plan.maxDepth = quantile(depths, 0.98) * 1.25;
     } else {
       samples.clear();
       depths.clear();

@@ -5,6 +5,9 @@
 #include <cstdint>
 #include <vector>
 
+#include "recto/core/statistics.h"
+
+
 namespace recto::restore::detail {
 
 // Sampled Gaussian (order 0) or its first derivative (order 1), radius 3σ.
@@ -85,21 +88,9 @@ inline double otsuThreshold(const std::vector<float>& v, const std::vector<std::
   return (threshold + 0.5) / 255.0;
 }
 
-// Median of a copy (0 for empty).
-inline double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  const auto mid = v.begin() + std::ptrdiff_t(v.size() / 2);
-  std::nth_element(v.begin(), mid, v.end());
-  return *mid;
-}
-
-// Quantile q in [0, 1] of a copy (0 for empty).
-inline double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  const auto k = v.begin() + std::ptrdiff_t(std::clamp(q, 0.0, 1.0) * double(v.size() - 1));
-  std::nth_element(v.begin(), k, v.end());
-  return *k;
-}
+// Median and quantile of a copy (0 for empty), shared with the other modules.
+using ::recto::median;
+using ::recto::quantile;
 
 // Least-squares straight line y = at(x) through points added one by one (centred sums).
 class LineFit {
