@@ -13,3 +13,7 @@ recto_target_defaults(bench_reconstruct_eval)
 add_executable(bench_remesh remesh_bench.cpp)
 target_link_libraries(bench_remesh PRIVATE recto::reconstruct)
 recto_target_defaults(bench_remesh)
+# The data-gap step again on a finished run's sheet: which holes it closes.
+add_executable(bench_gaps gaps_bench.cpp)
+target_link_libraries(bench_gaps PRIVATE recto::reconstruct)
+recto_target_defaults(bench_gaps)

@@ -15,12 +15,12 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs features2d mcc vi
 find_path(RECTO_CGAL_INCLUDE_DIR CGAL/version.h REQUIRED)
 find_library(RECTO_GMP_LIBRARY gmp REQUIRED)
 find_library(RECTO_MPFR_LIBRARY mpfr REQUIRED)
-target_sources(recto_reconstruct PRIVATE src/surface_mesher.cpp src/sheet_cleanup.cpp src/sheet_remesh.cpp
+target_sources(recto_reconstruct PRIVATE src/surface_mesher.cpp src/sheet_cleanup.cpp src/sheet_remesh.cpp src/sheet_gaps.cpp
                src/metric_scale.cpp src/checker_corners.cpp)
 # The rescue of photographs the mapper leaves out: affine-simulated SIFT into COLMAP's database.
 target_sources(recto_reconstruct PRIVATE src/affine_features.cpp src/colmap_database.cpp)
 set_source_files_properties(src/sheet_remesh.cpp PROPERTIES COMPILE_OPTIONS "-frounding-math"
-                            COMPILE_DEFINITIONS "CGAL_USE_GMP=1;CGAL_USE_MPFR=1")
+                            COMPILE_DEFINITIONS "CGAL_USE_GMP=1;CGAL_USE_MPFR=1;CGAL_EIGEN3_ENABLED=1")
 target_include_directories(recto_reconstruct SYSTEM PRIVATE ${RECTO_CGAL_INCLUDE_DIR})
 target_link_libraries(recto_reconstruct PRIVATE recto::db opencv_core opencv_imgproc opencv_imgcodecs opencv_features2d opencv_mcc opencv_video
                       ${RECTO_MPFR_LIBRARY} ${RECTO_GMP_LIBRARY})

@@ -42,3 +42,8 @@ if(TARGET recto_synth)
   add_test(NAME reconstruct_metric_scale_slow COMMAND reconstruct_metric_scale_test --gtest_filter=CheckerFolio.*)
   set_tests_properties(reconstruct_metric_scale_slow PROPERTIES TIMEOUT 1800 LABELS "reconstruct;slow")
 endif()
+# Data gaps closed, burnt holes kept: on a synthetic folio's true sheet, cameras and photographs.
+if(TARGET recto_synth)
+  recto_add_test(reconstruct_sheet_gaps_test SOURCES sheet_gaps_test.cpp DEPS recto::reconstruct LABELS reconstruct
+                 TIMEOUT 600)
+endif()

@@ -52,6 +52,8 @@ std::string parametersJson(const reconstruct::ReconstructionOptions& o) {
                         {"table_max_under_share", o.cleanup.table.maxUnderShare},
                         {"table_iterations", o.cleanup.table.iterations},
                         {"target_triangles", o.cleanup.targetTriangles},
+                        {"gap_dark_luma", o.gaps.darkLuma},
+                        {"gap_sheet_share", o.gaps.sheetShare},
                         {"texture_max_dpi", o.texture.maxTexelsPerMm * 25.4},
                         {"blend_count", o.views.blendCount}}
       .dump();
@@ -83,7 +85,11 @@ std::string stepMessage(const reconstruct::ReconstructionReport& report, const s
     out << report.densePoints << " dense points";
   } else if (step == "clean") {
     out << report.triangles << " triangles";
-    for (const std::string& notice : report.notices) out << "; " << notice;  // only the clean-up gives notices
+    if (report.gaps.holes > 0) {
+      out << "; of " << report.gaps.holes << " holes " << report.gaps.closed << " closed as gaps in the data, "
+          << report.gaps.seeThrough + report.gaps.unseen << " kept";
+    }
+    for (const std::string& notice : report.notices) out << "; " << notice;  // notices come from the clean-up and the gaps
   } else if (step == "texture") {
     out << report.atlasWidth << "×" << report.atlasHeight << " atlas";
   }

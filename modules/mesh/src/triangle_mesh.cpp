@@ -45,6 +45,12 @@ double boundingBoxDiagonal(const Eigen::MatrixX3d& V) {
   return (V.colwise().maxCoeff() - V.colwise().minCoeff()).norm();
 }
 
+double loopLength(const Eigen::MatrixX3d& V, const std::vector<int>& loop) {
+  double length = 0;
+  for (std::size_t i = 0; i < loop.size(); ++i) length += (V.row(loop[i]) - V.row(loop[(i + 1) % loop.size()])).norm();
+  return length;
+}
+
 Status validateMesh(const TriangleMesh& mesh) {
   const Eigen::Index nv = mesh.V.rows();
   for (Eigen::Index v = 0; v < nv; ++v) {

@@ -8,6 +8,7 @@
 #include "recto/core/log.h"
 #include "recto/core/sha256.h"
 #include "recto/mesh/mesh_io.h"
+#include "recto/mesh/topology.h"
 #include "recto/reconstruct/sheet_texture.h"
 
 namespace recto::reconstruct {
@@ -15,7 +16,7 @@ namespace fs = std::filesystem;
 
 Status ReconstructionOptions::Check() const {
   for (const Status& s : {sfm.Check(), checker.Check(), dense.Check(), surface.Check(), cleanup.Check(),
-                          views.Check(), texture.Check()}) {
+                          gaps.Check(), views.Check(), texture.Check()}) {
     if (!s) return s;
   }
   if (knownDistance && !(knownDistance->distanceMm > 0 && (knownDistance->a - knownDistance->b).norm() > 0)) {
@@ -77,6 +78,12 @@ std::string ReconstructionReport::json() const {
         {"holes_kept", cleanup.holesKept},
         {"handles_cut", cleanup.handlesCut},
         {"disc", cleanup.disc}}},
+      {"gaps",
+       {{"holes", gaps.holes},
+        {"closed", gaps.closed},
+        {"see_through", gaps.seeThrough},
+        {"unseen", gaps.unseen},
+        {"added_faces", gaps.addedFaces}}},
       {"texture", {{"atlas", {atlasWidth, atlasHeight}}, {"texels_per_mm", texelsPerMm}}},
       {"seconds", steps},
       {"total_seconds", total},
@@ -230,7 +237,7 @@ Result<ReconstructionReport> reconstructInto(const fs::path& imageFolder, const 
   if (scale->method != "two points" && scale->method != "none") {
     for (const Eigen::Vector3d& corner : scale->checkerCorners) cleanupOptions.checkerCorners.push_back(toMm.apply(corner));
   }
-  auto cleaned = cleanUpSheet(surface->mesh, cleanupOptions, context.slice(0.75, 0.8));
+  auto cleaned = cleanUpSheet(surface->mesh, cleanupOptions, context.slice(0.75, 0.78));
   if (!cleaned) return cleaned.error();
   report.cleanup = cleaned->report;
   // Told to the photographer, who can still take the close-ups that would join the piece.
@@ -251,6 +258,18 @@ Result<ReconstructionReport> reconstructInto(const fs::path& imageFolder, const 
     applySimilarity(level, sheet);
   }
   orientTowardsCameras(sheet, model.cameras);
+  // Holes kept for their size that the photographs show parchment across are gaps in the data.
+  // Judging them only improves the sheet: where it fails, the sheet goes on as the clean-up left it.
+  if (auto gaps = closeDataGaps(sheet, model.cameras, imageFolder, options.gaps, context.slice(0.78, 0.8)); gaps) {
+    report.gaps = *gaps;
+  } else if (gaps.error().code == ErrorCode::Cancelled) {
+    return gaps.error();
+  } else {
+    std::string notice = "the holes were left as the clean-up kept them: " + gaps.error().message;
+    log::warning("reconstruct", notice);
+    report.notices.push_back(std::move(notice));
+  }
+  report.cleanup.disc = mesh::checkDisc(sheet.F, int(sheet.V.rows())).isOk();
   report.triangles = sheet.F.rows();
   step("clean", t0);
 

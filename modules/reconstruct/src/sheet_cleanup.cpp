@@ -79,12 +79,6 @@ void applySplit(mesh::TriangleMesh& m, const SplitMesh& split) {
   m.F = split.F;
 }
 
-double loopLength(const Eigen::MatrixX3d& V, const std::vector<int>& loop) {
-  double len = 0;
-  for (std::size_t i = 0; i < loop.size(); ++i) len += (V.row(loop[i]) - V.row(loop[(i + 1) % loop.size()])).norm();
-  return len;
-}
-
 // One non-separating cycle of a surface with genus > 0 (tree–cotree, Eppstein 2003), on the
 // surface closed by a cone over every boundary loop; the cones' vertices are leaves of the
 // primal tree and their spokes go into the dual tree first, so the cycle uses real edges only.
@@ -483,7 +477,7 @@ Result<SheetCleanupResult> cleanUpSheet(const mesh::TriangleMesh& surface, const
   {
     auto loops = mesh::boundaryLoops(m.F, int(m.V.rows()));
     std::vector<double> length(loops.size());
-    for (std::size_t i = 0; i < loops.size(); ++i) length[i] = loopLength(m.V, loops[i]);
+    for (std::size_t i = 0; i < loops.size(); ++i) length[i] = mesh::loopLength(m.V, loops[i]);
     const std::size_t outer =
         loops.empty() ? 0 : std::size_t(std::max_element(length.begin(), length.end()) - length.begin());
     std::vector<Eigen::Vector3i> added;

@@ -5,6 +5,8 @@
 #include <map>
 #include <string>
 
+#include <vector>
+
 #include <Eigen/Core>
 
 #include "recto/core/result.h"
@@ -41,5 +43,7 @@ Eigen::VectorXd faceAreas(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F);
 Eigen::MatrixX3d vertexNormals(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F);
 /// Length of the bounding box diagonal.
 double boundingBoxDiagonal(const Eigen::MatrixX3d& V);
+/// Length of a closed polyline through rows of V (e.g. a boundary loop), last back to first.
+double loopLength(const Eigen::MatrixX3d& V, const std::vector<int>& loop);
 
 }  // namespace recto::mesh

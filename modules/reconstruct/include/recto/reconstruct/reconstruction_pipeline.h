@@ -26,6 +26,7 @@
 #include "recto/reconstruct/dense_stereo.h"
 #include "recto/reconstruct/metric_scale.h"
 #include "recto/reconstruct/sheet_cleanup.h"
+#include "recto/reconstruct/sheet_gaps.h"
 #include "recto/reconstruct/surface_mesher.h"
 #include "recto/reconstruct/texture_atlas.h"
 #include "recto/reconstruct/view_selection.h"
@@ -50,6 +51,7 @@ struct ReconstructionOptions {
   DenseOptions dense;
   SurfaceMeshOptions surface;
   SheetCleanupOptions cleanup;
+  DataGapOptions gaps;
   ViewSelectionOptions views;
   TextureAtlasOptions texture;
   [[nodiscard]] Status Check() const;
@@ -70,7 +72,8 @@ struct ReconstructionReport {
   double reprojectionErrorPx = 0.0;
   MetricScale scale;          ///< mmPerUnit 1 and method "none" when unscaled
   bool tableFound = false;
-  SheetCleanupReport cleanup;
+  SheetCleanupReport cleanup;  ///< its disc: of the final sheet, after the gaps are closed
+  DataGapReport gaps;
   int atlasWidth = 0, atlasHeight = 0;
   double texelsPerMm = 0.0;
   std::vector<std::pair<std::string, double>> stepSeconds;  ///< in pipeline order
