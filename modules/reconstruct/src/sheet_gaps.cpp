@@ -133,6 +133,9 @@ Result<DataGapReport> closeDataGaps(mesh::TriangleMesh& sheet, const std::vector
     sheet.F.conservativeResize(nf + Eigen::Index(newFaces.size()), 3);
     for (std::size_t k = 0; k < newFaces.size(); ++k) sheet.F.row(nf + Eigen::Index(k)) = newFaces[k];
     sheet.C.resize(0, 3);
+    sheet.TC.resize(0, 2);
+    sheet.FTC.resize(0, 3);
+    sheet.texture.clear();
     sheet.vertexScalars.clear();
     sheet.faceScalars.clear();
   }

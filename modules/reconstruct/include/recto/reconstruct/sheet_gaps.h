@@ -44,8 +44,9 @@ struct DataGapReport {
 };
 
 /// Closes the holes of `sheet` (oriented towards the cameras, in their frame) that the
-/// photographs in `imageFolder` show parchment across. N is recomputed; vertex colours are
-/// dropped. BadInput when a photograph cannot be read.
+/// photographs in `imageFolder` show parchment across. N is recomputed; where faces are added,
+/// the per-vertex and per-face attributes (colours, texture coordinates, scalars) are dropped.
+/// BadInput when a photograph cannot be read; the sheet is then as it was.
 Result<DataGapReport> closeDataGaps(mesh::TriangleMesh& sheet, const std::vector<Camera>& cameras,
                                     const std::filesystem::path& imageFolder, const DataGapOptions& options,
                                     const JobContext& context);
