@@ -17,3 +17,7 @@ recto_target_defaults(bench_remesh)
 add_executable(bench_gaps gaps_bench.cpp)
 target_link_libraries(bench_gaps PRIVATE recto::reconstruct)
 recto_target_defaults(bench_gaps)
+# Structure from motion alone, to compare its options over several runs.
+add_executable(bench_sfm sfm_bench.cpp)
+target_link_libraries(bench_sfm PRIVATE recto::reconstruct)
+recto_target_defaults(bench_sfm)

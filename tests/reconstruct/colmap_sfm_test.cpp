@@ -205,6 +205,36 @@ TEST_F(ColmapSfm, TheFocalDriftGuardHoldsCamerasAtTheirExifFocalLength) {
   EXPECT_TRUE(moved) << "COLMAP refined no focal length, so the guard's effect above proves nothing";
 }
 
+// Focal lengths held at EXIF while mapping and freed in one bundle adjustment afterwards: the
+// mapper's model (EXIF focal lengths exactly) is replaced by the refined one, whose focal
+// lengths moved off their priors, with every image registered and a sound reprojection error.
+TEST_F(ColmapSfm, FocalLengthsHeldWhileMappingAreRefinedAfterwards) {
+  if (!data) GTEST_SKIP() << "../shared/data is absent";
+  const fs::path images = *data / "multiview/kermit/images";
+  std::map<std::string, double> exif;
+  for (const auto& entry : fs::directory_iterator(images)) {
+    auto info = capture::probeImage(entry.path());
+    ASSERT_TRUE(info.isOk()) << entry.path();
+    if (auto f = capture::focalLengthPixels(info->exif, info->width)) exif[entry.path().filename().string()] = *f;
+  }
+  SfmOptions options;
+  options.threads = 2;
+  options.refineFocalAfterMapping = true;
+  auto sfm = runColmapSfm(images, dir / "run", options, JobContext::none());
+  ASSERT_TRUE(sfm.isOk()) << sfm.error().message;
+  EXPECT_EQ(sfm->registeredImages, 11);
+  EXPECT_FALSE(sfm->focalLengthsKept);
+  EXPECT_EQ(sfm->modelFolder.filename(), "sparse-refined");
+  EXPECT_LT(sfm->model.meanReprojectionError(), 1.5);
+  // The mapper's own model kept the EXIF focal lengths; the final adjustment moved them.
+  auto mapped = readColmapModel(dir / "run" / "sparse" / "0");
+  ASSERT_TRUE(mapped.isOk()) << mapped.error().message;
+  for (const Camera& c : mapped->cameras) EXPECT_NEAR(c.intrinsics.focalLength() / exif.at(c.imageName), 1.0, 1e-9);
+  bool moved = false;
+  for (const Camera& c : sfm->model.cameras) moved |= std::abs(c.intrinsics.focalLength() / exif.at(c.imageName) - 1) > 1e-6;
+  EXPECT_TRUE(moved);
+}
+
 TEST_F(ColmapSfm, APhotographOfAnotherSceneIsLeftOutAfterTheRescueTriedIt) {
   if (!data) GTEST_SKIP() << "../shared/data is absent";
   fs::create_directories(dir / "images");

@@ -36,6 +36,7 @@ std::string parametersJson(const reconstruct::ReconstructionOptions& o) {
                         {"matcher", int(o.sfm.matcher)},
                         {"sfm_max_image_size", o.sfm.maxImageSize},
                         {"keep_exif_focal_length", o.sfm.keepExifFocalLength},
+                        {"refine_focal_after_mapping", o.sfm.refineFocalAfterMapping},
                         {"rescue_unregistered", o.sfm.rescueUnregistered},
                         {"dense_max_image_size", o.dense.maxImageSize},
                         {"dense_iterations", o.dense.iterations},

@@ -230,6 +230,31 @@ Result<int> guardFocalDrift(const fs::path& runFolder, const std::map<std::strin
   return int(factor.size());
 }
 
+// SfmOptions::refineFocalAfterMapping: the mapped model (focal lengths held) bundle-adjusted
+// once with the focal lengths free.
+Status refineFocalLengths(const fs::path& runFolder, SfmResult& result, const SfmOptions& options,
+                          const fs::path& logFile, const JobContext& context) {
+  const fs::path refined = runFolder / "sparse-refined";
+  std::error_code ec;
+  fs::remove_all(refined, ec);
+  fs::create_directories(refined, ec);
+  if (ec) return Error{ErrorCode::Io, "cannot create " + refined.string() + ": " + ec.message()};
+  const Step step{"bundle adjustment with the focal lengths free", "bundle_adjuster",
+                  {"--input_path", result.modelFolder.string(), "--output_path", refined.string(),
+                   "--BundleAdjustment.refine_focal_length", "1"},
+                  1.0, 1.0, [](const std::string&) { return std::nullopt; }};
+  if (context.stopRequested()) return Error{ErrorCode::Cancelled, "structure from motion cancelled"};
+  if (auto s = runStep(step, options, logFile, context); !s) return s;
+  auto model = readColmapModel(refined);
+  if (!model) return model.error();
+  if (model->cameras.size() != result.model.cameras.size()) {
+    return Error{ErrorCode::Internal, "the final bundle adjustment lost cameras; see " + logFile.string()};
+  }
+  result.model = std::move(model).value();
+  result.modelFolder = refined;
+  return {};
+}
+
 }  // namespace
 
 Result<std::string> colmapVersion(const std::string& executable, const fs::path& logFile) {
@@ -328,15 +353,16 @@ Result<SfmResult> runColmapSfm(const fs::path& imageFolder, const fs::path& runF
          return std::stod(m[1].str()) / double(inputImages);
        }},
   };
-  bool keepFocal = false;
+  bool keepFocal = false, holdWhileMapping = false;
   std::map<std::string, double> exifPriors;
   for (Step& step : steps) {
     if (context.stopRequested()) return Error{ErrorCode::Cancelled, "structure from motion cancelled"};
-    if (step.command == "mapper" && options.keepExifFocalLength) {
+    if (step.command == "mapper" && (options.keepExifFocalLength || options.refineFocalAfterMapping)) {
       auto fromExif = colmapFocalLengthsFromExif(database);
       if (!fromExif) return fromExif.error();
-      keepFocal = *fromExif;
-      if (keepFocal) step.arguments.insert(step.arguments.end(), kKeepFocal.begin(), kKeepFocal.end());
+      holdWhileMapping = *fromExif;
+      keepFocal = holdWhileMapping && options.keepExifFocalLength;
+      if (holdWhileMapping) step.arguments.insert(step.arguments.end(), kKeepFocal.begin(), kKeepFocal.end());
     }
     if (auto s = runStep(step, options, logFile, context); !s) {
       // The mapper's own words for "no two photographs could be put together".
@@ -359,8 +385,8 @@ Result<SfmResult> runColmapSfm(const fs::path& imageFolder, const fs::path& runF
   result.inputImages = inputImages;
   if (auto s = keepLargestModel(runFolder / "sparse", result); !s) return s.error();
   if (options.rescueUnregistered && !result.model.cameras.empty() && int(result.model.cameras.size()) < inputImages) {
-    auto rescued = rescueUnregistered(imageFolder, runFolder, database, steps[1], steps[2].end, keepFocal, threads,
-                                      result, options, logFile, context);
+    auto rescued = rescueUnregistered(imageFolder, runFolder, database, steps[1], steps[2].end, holdWhileMapping,
+                                      threads, result, options, logFile, context);
     if (!rescued && rescued.error().code == ErrorCode::Cancelled) return rescued.error();
     // A failed rescue costs the left-out images, not the run: the mapper's model stands.
     result.rescueRan = true;
@@ -369,6 +395,12 @@ Result<SfmResult> runColmapSfm(const fs::path& imageFolder, const fs::path& runF
       log::warning("reconstruct", "rescue of the left-out images failed: " + result.rescueProblem);
     } else {
       result.rescuedImages = *rescued;
+    }
+  }
+  if (holdWhileMapping && !keepFocal && !result.model.cameras.empty()) {
+    if (auto s = refineFocalLengths(runFolder, result, options, logFile, context); !s) {
+      if (s.error().code == ErrorCode::Cancelled) return s.error();
+      log::warning("reconstruct", "the final refinement of the focal lengths failed: " + s.error().message);
     }
   }
   if (!keepFocal && !result.model.cameras.empty()) {

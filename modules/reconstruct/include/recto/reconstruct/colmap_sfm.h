@@ -50,6 +50,13 @@ struct SfmOptions {
   /// EXIF focal length is its nominal one, which at close focus is not its pinhole focal length
   /// (sceaux-castle's EXIF prior is 5 % from its calibrated K).
   bool keepExifFocalLength = false;
+  /// With refined focal lengths: hold them at their EXIF priors while the mapper registers
+  /// image after image, and refine them in one bundle adjustment of the whole model afterwards
+  /// (default false), so that a focal length is not fitted to the first few views alone. On
+  /// the synthetic crumpled set (seed 1, bench_sfm, three runs each, 2026-12-24) the camera
+  /// centres came out 6.6, 9.3 and 12.4 mm RMS from the truth against 15.5, 10.6 and 8.8 mm,
+  /// but one run registered 23 of 24: not better beyond the mapper's own variation.
+  bool refineFocalAfterMapping = false;
   /// Fewer registered images than this is a failure (default 3).
   int minRegisteredImages = 3;
   /// Photographs the mapper leaves out get affine-simulated SIFT features, are matched again
