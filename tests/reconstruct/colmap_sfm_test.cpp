@@ -168,9 +168,9 @@ TEST_F(ColmapSfm, KermitRegistersEveryImageAndMatchesTheReference) {
 }
 
 // The focal-drift guard, made to act on every camera (a drift limit of 1e-6): each camera is
-// set back to its photograph's EXIF focal length and keeps it through the second bundle
-// adjustment, every image stays registered, and the reprojection error stays that of a sound
-// model.
+// set back to its photograph's EXIF focal length and no distortion and keeps both through the
+// second bundle adjustment, every image stays registered, and the reprojection error stays
+// that of a sound model.
 TEST_F(ColmapSfm, TheFocalDriftGuardHoldsCamerasAtTheirExifFocalLength) {
   if (!data) GTEST_SKIP() << "../shared/data is absent";
   const fs::path images = *data / "multiview/kermit/images";
@@ -191,6 +191,9 @@ TEST_F(ColmapSfm, TheFocalDriftGuardHoldsCamerasAtTheirExifFocalLength) {
   EXPECT_EQ(sfm->modelFolder.filename(), "sparse-guarded");
   for (const Camera& c : sfm->model.cameras) {
     EXPECT_NEAR(c.intrinsics.focalLength() / exif.at(c.imageName), 1.0, 1e-9) << c.imageName;
+    // Its distortion was set to none with the focal length and held there.
+    ASSERT_EQ(c.intrinsics.model, CameraModel::SimpleRadial);
+    EXPECT_EQ(c.intrinsics.params[3], 0.0) << c.imageName;
   }
   EXPECT_LT(sfm->model.meanReprojectionError(), 1.5);
   // With the default limit the same photographs keep COLMAP's refinement: kermit's focal

@@ -177,11 +177,25 @@ Result<int> rescueUnregistered(const fs::path& imageFolder, const fs::path& runF
   return gained;
 }
 
+// Index of the first distortion parameter of a model (the parameter count when it has none).
+std::size_t firstDistortionParameter(CameraModel model) {
+  switch (model) {
+    case CameraModel::SimpleRadial:
+    case CameraModel::Radial: return 3;
+    case CameraModel::OpenCV: return 4;
+    default: return std::size_t(cameraModelParameterCount(model));
+  }
+}
+
 // The focal-drift guard (SfmOptions::maxFocalDrift). A close-up of a nearly flat sheet lets
 // bundle adjustment trade focal length for distance, and the sheet's depth in it then comes out
 // scaled. Cameras whose focal length drifted that far are set back to their EXIF prior, and the
-// model (as text, tracks included) is bundle-adjusted again with every focal length held.
-// Returns how many cameras were reset.
+// model (as text, tracks included) is bundle-adjusted again with every focal length and
+// distortion held. Their distortion went along with the focal length (one close-up's radial
+// term once reached −1.39, bending its image by 19 % at the corners and its texture into
+// arcs), so it is set to none: a close-up's narrow field hardly tells a radial term from the
+// rest, and refined afresh it went to ±0.1–0.2 against the truth's 0.003–0.008. Returns how
+// many cameras were reset.
 Result<int> guardFocalDrift(const fs::path& runFolder, const std::map<std::string, double>& priors, SfmResult& result,
                             const SfmOptions& options, const fs::path& logFile, const JobContext& context) {
   if (!(options.maxFocalDrift > 0) || priors.empty()) return 0;
@@ -199,6 +213,9 @@ Result<int> guardFocalDrift(const fs::path& runFolder, const std::map<std::strin
     if (k == factor.end()) continue;
     const int focalParameters = c.intrinsics.model == CameraModel::Pinhole || c.intrinsics.model == CameraModel::OpenCV ? 2 : 1;
     for (int p = 0; p < focalParameters; ++p) c.intrinsics.params[std::size_t(p)] *= k->second;
+    for (std::size_t p = firstDistortionParameter(c.intrinsics.model); p < c.intrinsics.params.size(); ++p) {
+      c.intrinsics.params[p] = 0;
+    }
   }
   const fs::path guarded = runFolder / "sparse-guarded";
   std::error_code ec;
@@ -209,8 +226,9 @@ Result<int> guardFocalDrift(const fs::path& runFolder, const std::map<std::strin
       {"model as text", "model_converter",
        {"--input_path", result.modelFolder.string(), "--output_path", guarded.string(), "--output_type", "TXT"}, 1.0,
        1.0, [](const std::string&) { return std::nullopt; }},
-      {"bundle adjustment with the focal lengths held", "bundle_adjuster",
-       {"--input_path", guarded.string(), "--output_path", guarded.string(), "--BundleAdjustment.refine_focal_length", "0"},
+      {"bundle adjustment with the focal lengths and distortions held", "bundle_adjuster",
+       {"--input_path", guarded.string(), "--output_path", guarded.string(), "--BundleAdjustment.refine_focal_length", "0",
+        "--BundleAdjustment.refine_extra_params", "0"},
        1.0, 1.0, [](const std::string&) { return std::nullopt; }},
   };
   if (auto s = runStep(steps[0], options, logFile, context); !s) return s.error();
@@ -224,7 +242,7 @@ Result<int> guardFocalDrift(const fs::path& runFolder, const std::map<std::strin
   }
   log::info("reconstruct", std::to_string(factor.size()) + " cameras' focal lengths drifted more than " +
                                std::to_string(int(std::lround(100 * options.maxFocalDrift))) +
-                               " % from their EXIF priors; set back and bundle-adjusted with focal lengths held");
+                               " % from their EXIF priors; set back (their distortion to none) and bundle-adjusted with focal lengths and distortions held");
   result.model = std::move(model).value();
   result.modelFolder = guarded;
   return int(factor.size());
