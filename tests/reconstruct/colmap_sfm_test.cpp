@@ -38,6 +38,18 @@ std::map<int, Eigen::Vector3d> bundlerCentres(const fs::path& file) {
   return centres;
 }
 
+// Each photograph's EXIF focal length in pixels, by file name.
+std::map<std::string, double> exifFocalLengths(const fs::path& images) {
+  std::map<std::string, double> exif;
+  for (const auto& entry : fs::directory_iterator(images)) {
+    auto info = capture::probeImage(entry.path());
+    EXPECT_TRUE(info.isOk()) << entry.path();
+    if (!info) continue;
+    if (auto f = capture::focalLengthPixels(info->exif, info->width)) exif[entry.path().filename().string()] = *f;
+  }
+  return exif;
+}
+
 class ColmapSfm : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -174,12 +186,7 @@ TEST_F(ColmapSfm, KermitRegistersEveryImageAndMatchesTheReference) {
 TEST_F(ColmapSfm, TheFocalDriftGuardHoldsCamerasAtTheirExifFocalLength) {
   if (!data) GTEST_SKIP() << "../shared/data is absent";
   const fs::path images = *data / "multiview/kermit/images";
-  std::map<std::string, double> exif;
-  for (const auto& entry : fs::directory_iterator(images)) {
-    auto info = capture::probeImage(entry.path());
-    ASSERT_TRUE(info.isOk()) << entry.path();
-    if (auto f = capture::focalLengthPixels(info->exif, info->width)) exif[entry.path().filename().string()] = *f;
-  }
+  const std::map<std::string, double> exif = exifFocalLengths(images);
   ASSERT_EQ(exif.size(), 11u) << "the kermit photographs carry their focal length in EXIF";
   SfmOptions options;
   options.threads = 2;
@@ -214,12 +221,7 @@ TEST_F(ColmapSfm, TheFocalDriftGuardHoldsCamerasAtTheirExifFocalLength) {
 TEST_F(ColmapSfm, FocalLengthsHeldWhileMappingAreRefinedAfterwards) {
   if (!data) GTEST_SKIP() << "../shared/data is absent";
   const fs::path images = *data / "multiview/kermit/images";
-  std::map<std::string, double> exif;
-  for (const auto& entry : fs::directory_iterator(images)) {
-    auto info = capture::probeImage(entry.path());
-    ASSERT_TRUE(info.isOk()) << entry.path();
-    if (auto f = capture::focalLengthPixels(info->exif, info->width)) exif[entry.path().filename().string()] = *f;
-  }
+  const std::map<std::string, double> exif = exifFocalLengths(images);
   SfmOptions options;
   options.threads = 2;
   options.refineFocalAfterMapping = true;
