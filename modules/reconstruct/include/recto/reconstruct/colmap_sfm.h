@@ -67,10 +67,11 @@ struct SfmOptions {
   /// The features of that rescue.
   AffineFeatureOptions rescueFeatures;
   /// The focal-drift guard: a camera whose refined focal length ends farther than this
-  /// (relative) from its EXIF prior is set back to the prior, and the model is bundle-adjusted
-  /// again with every focal length held (default 0.1; 0: never). A real lens's EXIF focal
-  /// length is rounded to the millimetre and breathes with focus by a few per cent, so smaller
-  /// drifts are refinement, not error; the synthetic set's close-ups drifted by 11–63 %.
+  /// (relative) from its EXIF prior is set back to the prior, with no distortion, and the model
+  /// is bundle-adjusted again with every focal length and distortion held (default 0.1; 0:
+  /// never). A real lens's EXIF focal length is rounded to the millimetre and breathes with
+  /// focus by a few per cent, so smaller drifts are refinement, not error; the synthetic set's
+  /// close-ups drifted by 11–63 %.
   double maxFocalDrift = 0.1;
   [[nodiscard]] Status Check() const;
 };
