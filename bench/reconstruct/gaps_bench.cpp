@@ -1,8 +1,9 @@
 // bench_gaps: the data-gap step again on a finished run's sheet, its cameras and photographs,
 // to see which holes it closes (the holes' sizes and each one's verdict) and, with
 // bench_reconstruct_eval OUT_DIR FOLIO_DIR, what it changes against the truth. Writes
-// OUT_DIR/mesh/sheet.ply and copies the run's sparse/ and dense/.
-// Usage: bench_gaps RUN_DIR IMAGE_DIR OUT_DIR [--dark-luma L] [--sheet-share S] [--min-views N]
+// OUT_DIR/mesh/sheet.ply and copies the run's sparse/ and dense/. Without RUN_DIR/mesh/sheet.ply
+// it reads RUN_DIR/texture/folio.obj.
+// Usage: bench_gaps RUN_DIR IMAGE_DIR OUT_DIR [--dark-luma L] [--sheet-share S] [--min-views N] [--min-facing C]
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -34,7 +35,7 @@ void printHoles(const char* when, const mesh::TriangleMesh& sheet) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const char* usage = "usage: bench_gaps RUN_DIR IMAGE_DIR OUT_DIR [--dark-luma L] [--sheet-share S] [--min-views N]";
+  const char* usage = "usage: bench_gaps RUN_DIR IMAGE_DIR OUT_DIR [--dark-luma L] [--sheet-share S] [--min-views N] [--min-facing C]";
   if (argc < 4 || argc % 2 != 0) return fail(usage);
   const fs::path run = argv[1], images = argv[2], out = argv[3];
   reconstruct::DataGapOptions options;
@@ -46,11 +47,14 @@ int main(int argc, char** argv) {
     if (a == "--dark-luma") options.darkLuma = value;
     else if (a == "--sheet-share") options.sheetShare = value;
     else if (a == "--min-views") options.minViews = int(value);
+    else if (a == "--min-facing") options.minPatchFacing = value;
     else return fail(usage);
   }
   if (auto s = options.Check(); !s) return fail(s.error().message);
   if (fs::exists(out)) return fail(out.string() + " exists; give a new folder");
-  auto read = mesh::readPly(run / "mesh" / "sheet.ply");
+  // A run's sheet, or (for a sheet whose gaps were removed by hand) its textured mesh.
+  const fs::path sheetFile = fs::exists(run / "mesh" / "sheet.ply") ? run / "mesh" / "sheet.ply" : run / "texture" / "folio.obj";
+  auto read = mesh::readMesh(sheetFile);
   if (!read) return fail(read.error().message);
   mesh::TriangleMesh sheet = std::move(read).value();
   auto model = reconstruct::readColmapModel(run / "sparse");
@@ -66,8 +70,9 @@ int main(int argc, char** argv) {
   auto report = reconstruct::closeDataGaps(sheet, model->cameras, images, options, JobContext::none());
   if (!report) return fail(report.error().message);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("%d holes: %d closed, %d see-through, %d unseen; %lld faces added in %.1f s\n", report->holes,
-              report->closed, report->seeThrough, report->unseen, static_cast<long long>(report->addedFaces), seconds);
+  std::printf("%d holes: %d closed, %d see-through, %d unseen, %d folded; %lld faces added in %.1f s\n", report->holes,
+              report->closed, report->seeThrough, report->unseen, report->folded,
+              static_cast<long long>(report->addedFaces), seconds);
   printHoles("after", sheet);
   if (auto s = mesh::writePly(out / "mesh" / "sheet.ply", sheet); !s) return fail(s.error().message);
   return 0;

@@ -45,6 +45,7 @@ Result<reconstruct::ReconstructionOptions> reconstructionOptions(const Args& arg
   }
   options.sfm.keepExifFocalLength = args.flag("keep-exif-focal");
   options.sfm.refineFocalAfterMapping = args.flag("focal-after-mapping");
+  options.gaps.enabled = args.flag("close-gaps");
   options.sfm.rescueUnregistered = !args.flag("no-rescue");
   if (auto s = options.Check(); !s) return s.error();
   return options;
@@ -126,6 +127,7 @@ std::vector<Command> reconstructCommands() {
         {"camera-model", true, "M: COLMAP camera model to fit: SIMPLE_RADIAL, RADIAL, OPENCV, PINHOLE or SIMPLE_PINHOLE (default SIMPLE_RADIAL)"},
         {"keep-exif-focal", false, "keep the EXIF focal lengths instead of refining them (default: refined)"},
         {"focal-after-mapping", false, "hold the EXIF focal lengths while mapping, refine them once afterwards"},
+        {"close-gaps", false, "close the holes the photographs show parchment across (gaps in the data)"},
         {"no-rescue", false, "leave out the photographs COLMAP's mapper cannot register (default: affine-feature rescue)"}},
        reconstructCommand},
   };

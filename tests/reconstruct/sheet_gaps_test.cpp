@@ -65,10 +65,12 @@ TEST(DataGaps, AGapCutIntoTheTrueSheetIsClosedAndTheBurntHolesStay) {
   auto report = closeDataGaps(cut, model->cameras, set / "images", DataGapOptions{}, JobContext::none());
   ASSERT_TRUE(report) << report.error().message;
   std::cout << "holes " << report->holes << ": closed " << report->closed << ", see-through " << report->seeThrough
-            << ", unseen " << report->unseen << ", " << report->addedFaces << " faces added\n";
+            << ", unseen " << report->unseen << ", folded " << report->folded << ", " << report->addedFaces
+            << " faces added\n";
   EXPECT_EQ(report->holes, burnt + 1);
   EXPECT_EQ(report->closed, 1);
   EXPECT_EQ(report->seeThrough, burnt);
+  EXPECT_EQ(report->folded, 0);
   EXPECT_EQ(int(mesh::boundaryLoops(cut.F, int(cut.V.rows())).size()), burnt + 1);
   // The patch lies on the surface that was cut away, nearer than a flat fill and within the
   // issue's 1 mm.

@@ -53,6 +53,7 @@ std::string parametersJson(const reconstruct::ReconstructionOptions& o) {
                         {"table_max_under_share", o.cleanup.table.maxUnderShare},
                         {"table_iterations", o.cleanup.table.iterations},
                         {"target_triangles", o.cleanup.targetTriangles},
+                        {"close_gaps", o.gaps.enabled},
                         {"gap_dark_luma", o.gaps.darkLuma},
                         {"gap_sheet_share", o.gaps.sheetShare},
                         {"texture_max_dpi", o.texture.maxTexelsPerMm * 25.4},
@@ -88,7 +89,7 @@ std::string stepMessage(const reconstruct::ReconstructionReport& report, const s
     out << report.triangles << " triangles";
     if (report.gaps.holes > 0) {
       out << "; of " << report.gaps.holes << " holes " << report.gaps.closed << " closed as gaps in the data, "
-          << report.gaps.seeThrough + report.gaps.unseen << " kept";
+          << report.gaps.seeThrough + report.gaps.unseen + report.gaps.folded << " kept";
     }
     for (const std::string& notice : report.notices) out << "; " << notice;  // notices come from the clean-up and the gaps
   } else if (step == "texture") {

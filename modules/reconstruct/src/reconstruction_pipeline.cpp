@@ -83,6 +83,7 @@ std::string ReconstructionReport::json() const {
         {"closed", gaps.closed},
         {"see_through", gaps.seeThrough},
         {"unseen", gaps.unseen},
+        {"folded", gaps.folded},
         {"added_faces", gaps.addedFaces}}},
       {"texture", {{"atlas", {atlasWidth, atlasHeight}}, {"texels_per_mm", texelsPerMm}}},
       {"seconds", steps},
@@ -260,7 +261,9 @@ Result<ReconstructionReport> reconstructInto(const fs::path& imageFolder, const 
   orientTowardsCameras(sheet, model.cameras);
   // Holes kept for their size that the photographs show parchment across are gaps in the data.
   // Judging them only improves the sheet: where it fails, the sheet goes on as the clean-up left it.
-  if (auto gaps = closeDataGaps(sheet, model.cameras, imageFolder, options.gaps, context.slice(0.78, 0.8)); gaps) {
+  if (!options.gaps.enabled) {
+    // The clean-up's holes stay as they are.
+  } else if (auto gaps = closeDataGaps(sheet, model.cameras, imageFolder, options.gaps, context.slice(0.78, 0.8)); gaps) {
     report.gaps = *gaps;
   } else if (gaps.error().code == ErrorCode::Cancelled) {
     return gaps.error();

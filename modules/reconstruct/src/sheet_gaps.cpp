@@ -31,6 +31,9 @@ Status DataGapOptions::Check() const {
   if (!(darkLuma >= 0 && darkLuma <= 255)) return Error{ErrorCode::BadInput, "DataGapOptions.darkLuma must be in [0, 255]"};
   if (minViews < 1 || minSamples < 1) return Error{ErrorCode::BadInput, "DataGapOptions.minViews and minSamples must be positive"};
   if (!(sheetShare > 0 && sheetShare <= 1)) return Error{ErrorCode::BadInput, "DataGapOptions.sheetShare must be in (0, 1]"};
+  if (!(minPatchFacing >= -1 && minPatchFacing < 1)) {
+    return Error{ErrorCode::BadInput, "DataGapOptions.minPatchFacing must be in [-1, 1)"};
+  }
   if (imageSize < 16) return Error{ErrorCode::BadInput, "DataGapOptions.imageSize must be at least 16"};
   return {};
 }
@@ -58,6 +61,25 @@ Result<DataGapReport> closeDataGaps(mesh::TriangleMesh& sheet, const std::vector
   if (auto s = detail::fillHolesFaired(V, F, loops, added); !s) return s.error();
   std::vector<Eigen::Index> first(loops.size(), nf);
   for (std::size_t i = 1; i < loops.size(); ++i) first[i] = first[i - 1] + added[i - 1];
+  // A faired patch can fold back over a twisted outline; a folded patch is no sheet, and the
+  // restoration cannot flatten it. It must face the way the sheet around the hole faces.
+  std::vector<char> folded(loops.size(), 0);
+  {
+    const Eigen::MatrixX3d faceNormal = mesh::faceNormals(V, F);
+    std::vector<char> onLoop(std::size_t(nv), 0);
+    for (std::size_t i = 0; i < loops.size(); ++i) {
+      for (int v : loops[i]) onLoop[std::size_t(v)] = 1;
+      Eigen::RowVector3d around = Eigen::RowVector3d::Zero();
+      for (Eigen::Index f = 0; f < nf; ++f) {
+        if (onLoop[std::size_t(F(f, 0))] || onLoop[std::size_t(F(f, 1))] || onLoop[std::size_t(F(f, 2))]) around += faceNormal.row(f);
+      }
+      around.normalize();
+      for (Eigen::Index f = first[i]; f < first[i] + added[i]; ++f) {
+        if (!(faceNormal.row(f).dot(around) > options.minPatchFacing)) folded[i] = 1;
+      }
+      for (int v : loops[i]) onLoop[std::size_t(v)] = 0;
+    }
+  }
   context.progress(0.0, "looking into the holes");
   const Eigen::MatrixX3d N = normalsFacingCameras(V, mesh::vertexNormals(V, F), cameras);
   VisibilityOptions seeing;
@@ -101,6 +123,10 @@ Result<DataGapReport> closeDataGaps(mesh::TriangleMesh& sheet, const std::vector
   for (std::size_t i = 0; i < loops.size(); ++i) {
     const int views = int(votes[i].size());
     const int parchment = int(std::count(votes[i].begin(), votes[i].end(), true));
+    if (folded[i] != 0) {
+      ++report.folded;
+      continue;
+    }
     if (views < options.minViews) {
       ++report.unseen;
       continue;
@@ -143,7 +169,8 @@ Result<DataGapReport> closeDataGaps(mesh::TriangleMesh& sheet, const std::vector
   log::info("reconstruct", "holes: " + std::to_string(report.holes) + ", of which " + std::to_string(report.closed) +
                                " closed (the photographs show parchment across them), " +
                                std::to_string(report.seeThrough) + " kept (the table shows through), " +
-                               std::to_string(report.unseen) + " kept (too few views)");
+                               std::to_string(report.unseen) + " kept (too few views), " +
+                               std::to_string(report.folded) + " kept (the patch would fold)");
   context.progress(1.0, "holes judged");
   return report;
 }

@@ -20,6 +20,12 @@ namespace recto::reconstruct {
 
 /// Options of closeDataGaps.
 struct DataGapOptions {
+  /// Whether the reconstruction runs the step (default false; `recto-cli reconstruct
+  /// --close-gaps`). On the main job's sheet of f680dd7 it closed the 6 gaps and kept the 2
+  /// burnt holes, and that sheet restored well; on the next one's (a poorer SfM) the automatic
+  /// restoration failed with its 3–4 patches ("the hard constraints cannot be met without
+  /// folding triangles") and succeeded without them. Until the restoration copes, it is off.
+  bool enabled = false;
   /// A camera sees velvet where the photograph's median Rec. 709 luma (0–255) over the patch is
   /// below this (default 50, the table fit's darkLuma).
   double darkLuma = 50.0;
@@ -29,6 +35,9 @@ struct DataGapOptions {
   int minSamples = 4;
   /// Share of those cameras that must see parchment for the hole to be closed (default 0.75).
   double sheetShare = 0.75;
+  /// A patch face must face within acos(minPatchFacing) of the sheet around its hole (default
+  /// 0.5: 60°); a faired patch over a twisted outline can fold back, and such a hole stays open.
+  double minPatchFacing = 0.5;
   /// The photographs are read at most this many pixels along their longer side (default 800).
   int imageSize = 800;
   [[nodiscard]] Status Check() const;
@@ -40,6 +49,7 @@ struct DataGapReport {
   int closed = 0;      ///< the cameras saw parchment across them: gaps in the data
   int seeThrough = 0;  ///< the cameras saw the table through them: real holes, kept
   int unseen = 0;      ///< too few cameras saw into them to judge; kept
+  int folded = 0;      ///< their patch would fold back over the sheet; kept
   Eigen::Index addedFaces = 0;
 };
 
