@@ -242,7 +242,8 @@ Result<int> guardFocalDrift(const fs::path& runFolder, const std::map<std::strin
   }
   log::info("reconstruct", std::to_string(factor.size()) + " cameras' focal lengths drifted more than " +
                                std::to_string(int(std::lround(100 * options.maxFocalDrift))) +
-                               " % from their EXIF priors; set back (their distortion to none) and bundle-adjusted with focal lengths and distortions held");
+                               " % from their EXIF priors; set back (their distortion to none) and bundle-adjusted "
+                               "with focal lengths and distortions held");
   result.model = std::move(model).value();
   result.modelFolder = guarded;
   return int(factor.size());

@@ -259,18 +259,20 @@ Result<ReconstructionReport> reconstructInto(const fs::path& imageFolder, const 
     applySimilarity(level, sheet);
   }
   orientTowardsCameras(sheet, model.cameras);
-  // Holes kept for their size that the photographs show parchment across are gaps in the data.
-  // Judging them only improves the sheet: where it fails, the sheet goes on as the clean-up left it.
-  if (!options.gaps.enabled) {
-    // The clean-up's holes stay as they are.
-  } else if (auto gaps = closeDataGaps(sheet, model.cameras, imageFolder, options.gaps, context.slice(0.78, 0.8)); gaps) {
-    report.gaps = *gaps;
-  } else if (gaps.error().code == ErrorCode::Cancelled) {
-    return gaps.error();
-  } else {
-    std::string notice = "the holes were left as the clean-up kept them: " + gaps.error().message;
-    log::warning("reconstruct", notice);
-    report.notices.push_back(std::move(notice));
+  // Holes kept for their size that the photographs show parchment across are gaps in the data
+  // (a step off by default, DataGapOptions::enabled). Where it fails, the sheet goes on as the
+  // clean-up left it.
+  if (options.gaps.enabled) {
+    auto gaps = closeDataGaps(sheet, model.cameras, imageFolder, options.gaps, context.slice(0.78, 0.8));
+    if (gaps) {
+      report.gaps = *gaps;
+    } else if (gaps.error().code == ErrorCode::Cancelled) {
+      return gaps.error();
+    } else {
+      std::string notice = "the holes were left as the clean-up kept them: " + gaps.error().message;
+      log::warning("reconstruct", notice);
+      report.notices.push_back(std::move(notice));
+    }
   }
   report.cleanup.disc = mesh::checkDisc(sheet.F, int(sheet.V.rows())).isOk();
   report.triangles = sheet.F.rows();
