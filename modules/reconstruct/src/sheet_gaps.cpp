@@ -47,10 +47,9 @@ Result<DataGapReport> closeDataGaps(mesh::TriangleMesh& sheet, const std::vector
   auto loops = mesh::boundaryLoops(sheet.F, int(nv));
   if (loops.size() < 2 || cameras.empty()) return report;
   // The outline is the longest loop; every other one is a hole.
-  std::size_t outline = 0;
-  for (std::size_t i = 1; i < loops.size(); ++i) {
-    if (mesh::loopLength(sheet.V, loops[i]) > mesh::loopLength(sheet.V, loops[outline])) outline = i;
-  }
+  std::vector<double> length(loops.size());
+  for (std::size_t i = 0; i < loops.size(); ++i) length[i] = mesh::loopLength(sheet.V, loops[i]);
+  const std::size_t outline = std::size_t(std::max_element(length.begin(), length.end()) - length.begin());
   loops.erase(loops.begin() + std::ptrdiff_t(outline));
   report.holes = int(loops.size());
 
@@ -66,18 +65,23 @@ Result<DataGapReport> closeDataGaps(mesh::TriangleMesh& sheet, const std::vector
   std::vector<char> folded(loops.size(), 0);
   {
     const Eigen::MatrixX3d faceNormal = mesh::faceNormals(V, F);
-    std::vector<char> onLoop(std::size_t(nv), 0);
+    std::vector<int> holeOf(std::size_t(nv), -1);  // the hole whose outline a vertex is on
     for (std::size_t i = 0; i < loops.size(); ++i) {
-      for (int v : loops[i]) onLoop[std::size_t(v)] = 1;
-      Eigen::RowVector3d around = Eigen::RowVector3d::Zero();
-      for (Eigen::Index f = 0; f < nf; ++f) {
-        if (onLoop[std::size_t(F(f, 0))] || onLoop[std::size_t(F(f, 1))] || onLoop[std::size_t(F(f, 2))]) around += faceNormal.row(f);
-      }
-      around.normalize();
+      for (int v : loops[i]) holeOf[std::size_t(v)] = int(i);
+    }
+    // The sheet's faces touching each outline, in one pass.
+    std::vector<Eigen::RowVector3d> around(loops.size(), Eigen::RowVector3d::Zero());
+    for (Eigen::Index f = 0; f < nf; ++f) {
+      const int h0 = holeOf[std::size_t(F(f, 0))], h1 = holeOf[std::size_t(F(f, 1))], h2 = holeOf[std::size_t(F(f, 2))];
+      if (h0 >= 0) around[std::size_t(h0)] += faceNormal.row(f);  // once per hole it touches
+      if (h1 >= 0 && h1 != h0) around[std::size_t(h1)] += faceNormal.row(f);
+      if (h2 >= 0 && h2 != h0 && h2 != h1) around[std::size_t(h2)] += faceNormal.row(f);
+    }
+    for (std::size_t i = 0; i < loops.size(); ++i) {
+      const Eigen::RowVector3d facing = around[i].normalized();
       for (Eigen::Index f = first[i]; f < first[i] + added[i]; ++f) {
-        if (!(faceNormal.row(f).dot(around) > options.minPatchFacing)) folded[i] = 1;
+        if (!(faceNormal.row(f).dot(facing) > options.minPatchFacing)) folded[i] = 1;
       }
-      for (int v : loops[i]) onLoop[std::size_t(v)] = 0;
     }
   }
   context.progress(0.0, "looking into the holes");
